@@ -1,7 +1,12 @@
 //! `graspq bench`: grasps per second for the ZQ distances on seeded random grasps (4, 8, 16
 //! PCwF contacts, `μ = 0.5`, points uniform on the unit sphere, inward normals), for `w1` and
 //! `wm`, exact and linearised cones, single- and multi-threaded (the batch API on a local
-//! rayon pool). A progress bar goes to stderr.
+//! rayon pool), plus the single-threaded median time per grasp (all grasps, and force-closure
+//! grasps only). A progress bar goes to stderr.
+//!
+//! Each variant runs `--repeats` rounds, each timing the 1-thread batch call and then the
+//! N-thread one, so drift on a shared machine hits both alike; the table reports the medians of
+//! the rounds' throughputs and the speedup as their ratio.
 use graspq_core::wrench as w;
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{Rng, SeedableRng};
@@ -25,6 +30,36 @@ pub struct Args {
     /// Contact counts to run (comma separated).
     #[arg(long, value_delimiter = ',', default_values_t = vec![4usize, 8, 16])]
     pub contacts: Vec<usize>,
+    /// Timing rounds per variant (each: 1 thread, then N threads); the table reports medians.
+    #[arg(long, default_value_t = 3)]
+    pub repeats: usize,
+}
+
+/// Median of `v` (mean of the two middle values for an even length); `None` if empty.
+fn median(v: &mut [f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let k = v.len() / 2;
+    Some(if v.len() % 2 == 1 {
+        v[k]
+    } else {
+        0.5 * (v[k - 1] + v[k])
+    })
+}
+
+/// Grasp `g` of a [`random_batch`] with `m` contacts, built as the batch builds it (PCwF,
+/// `μ = 0.5`, invariant frame).
+fn spatial_grasp(p: &[f64], n: &[f64], g: usize, m: usize) -> Result<w::SpatialGrasp, String> {
+    let contacts = (g * m..(g + 1) * m)
+        .map(|j| {
+            let at = |a: &[f64]| nalgebra::Vector3::from_column_slice(&a[j * 3..j * 3 + 3]);
+            w::SpatialContact::pcwf(at(p), at(n), 0.5)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant).map_err(|e| e.to_string())
 }
 
 /// Seeded random grasp batch: `(points, normals)` flat `(count, m, 3)`.
@@ -59,6 +94,9 @@ pub fn run(args: Args) -> Result<(), String> {
     if args.count == 0 {
         return Err("--count must be >= 1".into());
     }
+    if args.repeats == 0 {
+        return Err("--repeats must be >= 1".into());
+    }
     if args.edges < 3 {
         return Err("--edges must be >= 3".into());
     }
@@ -80,7 +118,8 @@ pub fn run(args: Args) -> Result<(), String> {
             w::Cone::Linearised { edges: args.edges },
         ),
     ];
-    let total = (args.contacts.len() * variants.len() * 2) as u64;
+    // per variant: `repeats` rounds of two batch calls, then one per-grasp pass
+    let total = (args.contacts.len() * variants.len() * (2 * args.repeats + 1)) as u64;
     let bar = ProgressBar::new(total);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").map_err(|e| e.to_string())?,
@@ -90,18 +129,27 @@ pub fn run(args: Args) -> Result<(), String> {
         args.count, args.seed
     );
     println!(
-        "{:>8} {:>9} {:>14} {:>16} {:>16} {:>8} {:>10}",
+        "{:>8} {:>9} {:>13} {:>13} {:>14} {:>7} {:>9} {:>12} {:>8}",
         "contacts",
         "criterion",
         "cone",
         "1 thread g/s",
         format!("{threads} threads g/s"),
         "speedup",
+        "median us",
+        "FC median us",
         "closure"
     );
     for &m in &args.contacts {
         let (p, n) = random_batch(args.seed, args.count, m);
+        let grasps = (0..args.count)
+            .map(|g| spatial_grasp(&p, &n, g, m))
+            .collect::<Result<Vec<_>, _>>()?;
         for (name, crit, cone) in variants {
+            let options = w::DistanceOptions {
+                cone,
+                ..Default::default()
+            };
             let spec = w::BatchSpec {
                 dim: 3,
                 grasps: args.count,
@@ -115,38 +163,73 @@ pub fn run(args: Args) -> Result<(), String> {
                 torque_origin: None,
                 length_scale: None,
                 criterion: crit,
-                options: w::DistanceOptions {
-                    cone,
-                    ..Default::default()
-                },
+                options,
             };
-            bar.set_message(format!("m = {m}, {name}"));
-            let t = Instant::now();
-            let r1 = w::distance_batch(&spec, Some(1)).map_err(|e| e.to_string())?;
-            let s1 = t.elapsed().as_secs_f64();
-            bar.inc(1);
-            let t = Instant::now();
-            let rn = w::distance_batch(&spec, Some(threads)).map_err(|e| e.to_string())?;
-            let sn = t.elapsed().as_secs_f64();
-            bar.inc(1);
-            if r1.d != rn.d {
-                return Err("single- and multi-threaded results differ".into());
+            let cone_name = crate::eval_cmd::cone_name(cone);
+            bar.set_message(format!("m = {m}, {name} {cone_name}"));
+            let (mut gs1, mut gsn) = (Vec::new(), Vec::new());
+            let mut r1 = None;
+            for _ in 0..args.repeats {
+                let t = Instant::now();
+                let a = w::distance_batch(&spec, Some(1)).map_err(|e| e.to_string())?;
+                gs1.push(args.count as f64 / t.elapsed().as_secs_f64());
+                bar.inc(1);
+                let t = Instant::now();
+                let b = w::distance_batch(&spec, Some(threads)).map_err(|e| e.to_string())?;
+                gsn.push(args.count as f64 / t.elapsed().as_secs_f64());
+                bar.inc(1);
+                if a.d != b.d {
+                    return Err("single- and multi-threaded results differ".into());
+                }
+                r1 = Some(a);
             }
-            let fc = r1.force_closure.iter().filter(|&&b| b).count();
+            let r1 = r1.expect("repeats >= 1");
+            // single-threaded per-grasp latency; construction is not timed
+            let (mut us_all, mut us_fc) = (Vec::new(), Vec::new());
+            for (g, grasp) in grasps.iter().enumerate() {
+                let t = Instant::now();
+                let r = grasp.distance_with(crit, &options);
+                let us = t.elapsed().as_secs_f64() * 1e6;
+                if r.d.to_bits() != r1.d[g].to_bits() || r.force_closure != r1.force_closure[g] {
+                    return Err(format!(
+                        "per-grasp and batch results differ (m = {m}, {name} {cone_name}, \
+                         grasp {g}: {} vs {})",
+                        r.d, r1.d[g]
+                    ));
+                }
+                us_all.push(us);
+                if r.force_closure {
+                    us_fc.push(us);
+                }
+            }
+            bar.inc(1);
+            let fc = us_fc.len();
+            let (s1, sn) = (
+                median(&mut gs1).expect("repeats >= 1"),
+                median(&mut gsn).expect("repeats >= 1"),
+            );
+            let med_all = median(&mut us_all).expect("count >= 1");
+            let med_fc = median(&mut us_fc).map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
             bar.suspend(|| {
                 println!(
-                    "{:>8} {:>9} {:>14} {:>16.1} {:>16.1} {:>8.2} {:>10}",
+                    "{:>8} {:>9} {:>13} {:>13.1} {:>14.1} {:>7.2} {:>9.1} {:>12} {:>8}",
                     m,
                     name,
-                    crate::eval_cmd::cone_name(cone),
-                    args.count as f64 / s1,
-                    args.count as f64 / sn,
-                    s1 / sn,
+                    cone_name,
+                    s1,
+                    sn,
+                    sn / s1,
+                    med_all,
+                    med_fc,
                     format!("{fc}/{}", args.count)
                 )
             });
         }
     }
     bar.finish_and_clear();
+    println!(
+        "medians of {} rounds; per-grasp medians single-threaded",
+        args.repeats
+    );
     Ok(())
 }

@@ -59,14 +59,76 @@ fn eval_rejects_bad_input_with_status_2() {
 }
 
 #[test]
-fn bench_runs_small() {
+fn bench_reports_medians_and_per_grasp_latency() {
     let s = ok(graspq().args(["bench", "--count", "3", "--contacts", "4", "--threads", "2"]));
-    let rows: Vec<&str> = s
-        .lines()
-        .filter(|l| l.trim_start().starts_with('4'))
+    let lines: Vec<&str> = s.lines().collect();
+    let header = lines
+        .iter()
+        .find(|l| l.trim_start().starts_with("contacts"))
+        .unwrap_or_else(|| panic!("no header in\n{s}"));
+    for col in [
+        "1 thread g/s",
+        "2 threads g/s",
+        "speedup",
+        "median us",
+        "FC median us",
+        "closure",
+    ] {
+        assert!(header.contains(col), "{col:?} missing from {header:?}");
+    }
+    // data rows: contacts criterion cone g/s(1) g/s(N) speedup median-us fc-median-us closure
+    let rows: Vec<Vec<&str>> = lines
+        .iter()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>())
+        .filter(|t| t.first().is_some_and(|c| c.parse::<usize>().is_ok()))
         .collect();
     assert_eq!(rows.len(), 4, "{s}");
-    assert!(s.contains("linearised-8") && s.contains("exact"));
+    let num = |t: &str| -> f64 { t.parse().unwrap_or_else(|_| panic!("{t:?} in\n{s}")) };
+    let mut exact_closures = Vec::new();
+    for t in &rows {
+        assert_eq!(t.len(), 9, "{t:?}");
+        assert_eq!(t[0], "4");
+        assert!(t[1] == "w1" || t[1] == "wm", "{t:?}");
+        assert!(t[2] == "exact" || t[2] == "linearised-8", "{t:?}");
+        for &g in &t[3..6] {
+            assert!(num(g) > 0.0 && num(g).is_finite(), "{t:?}");
+        }
+        let med = num(t[6]);
+        assert!(med > 0.0 && med.is_finite(), "{t:?}");
+        assert!(t[7] == "-" || num(t[7]) > 0.0, "{t:?}");
+        let (k, of) = t[8].split_once('/').unwrap();
+        let k: usize = k.parse().unwrap();
+        assert_eq!(of, "3", "{t:?}");
+        assert!(k <= 3, "{t:?}");
+        // the FC median is "-" exactly when no grasp is force closure
+        assert_eq!(t[7] == "-", k == 0, "{t:?}");
+        if t[2] == "exact" {
+            exact_closures.push(k);
+        }
+    }
+    let variants: Vec<(&str, &str)> = rows.iter().map(|t| (t[1], t[2])).collect();
+    assert_eq!(
+        variants,
+        [
+            ("w1", "exact"),
+            ("wm", "exact"),
+            ("w1", "linearised-8"),
+            ("wm", "linearised-8")
+        ]
+    );
+    // W_c^1 and W_c^M share their force-closure verdicts
+    assert_eq!(exact_closures.len(), 2);
+    assert_eq!(exact_closures[0], exact_closures[1], "{s}");
+    assert!(
+        s.contains("medians of 3 rounds; per-grasp medians single-threaded"),
+        "{s}"
+    );
+}
+
+#[test]
+fn bench_rejects_zero_repeats() {
+    let err = fails(graspq().args(["bench", "--count", "3", "--contacts", "4", "--repeats", "0"]));
+    assert!(err.contains("--repeats must be >= 1"), "{err}");
 }
 
 #[test]
