@@ -165,3 +165,28 @@ fn batch_shape_and_indexed_errors() {
     );
     assert!("w2".parse::<Criterion>().is_err());
 }
+
+#[test]
+fn distance_options_out_of_range() {
+    assert!(DistanceOptions::default().validate().is_ok());
+    for (tol, max_iter, cone, item) in [
+        (0.0, 300, Cone::Exact, "tol"),
+        (-1e-3, 300, Cone::Exact, "tol"),
+        (1.0, 300, Cone::Exact, "tol"),
+        (f64::NAN, 300, Cone::Exact, "tol"),
+        (1e-6, 0, Cone::Exact, "max_iter"),
+        (1e-6, 300, Cone::Linearised { edges: 2 }, "cone_edges"),
+    ] {
+        let o = DistanceOptions {
+            tol,
+            max_iter,
+            cone,
+        };
+        let e = o.validate().unwrap_err();
+        assert!(
+            matches!(e, GraspqError::OutOfRange { item: ref i, .. } if i == item),
+            "{e}"
+        );
+        assert!(e.to_string().contains(item), "{e}");
+    }
+}

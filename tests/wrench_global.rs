@@ -85,26 +85,32 @@ fn check<const D: usize>(name: &str, set: &WrenchSet<'_, D>, d: &Distance<D>, rn
     );
 }
 
+/// Seeded random spatial grasp number `case`: 3–6 contacts near a unit sphere, mixed models
+/// (FPC, PCwF, SFCe), normals tilted from the radial direction.
+fn random_spatial(case: usize, rng: &mut impl Rng) -> SpatialGrasp {
+    let m = 3 + case % 4;
+    let cs: Vec<SpatialContact> = (0..m)
+        .map(|i| {
+            let p = Vector3::from(random_unit::<3>(rng));
+            let n = (-p + 0.3 * Vector3::from(random_unit::<3>(rng))).normalize();
+            let mu = 0.2 + 0.6 * rng.random::<f64>();
+            let model = match (case + i) % 4 {
+                0 => ContactModel::Fpc,
+                1 | 2 => ContactModel::Pcwf { mu },
+                _ => ContactModel::Sfce { mu, mu_s: 0.2 },
+            };
+            SpatialContact::new(p, n, model, None).unwrap()
+        })
+        .collect();
+    SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap()
+}
+
 #[test]
 fn spatial_random_grasps_beat_dense_sampling() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2024);
     let mut fc = 0;
     for case in 0..14 {
-        let m = 3 + case % 4;
-        let cs: Vec<SpatialContact> = (0..m)
-            .map(|i| {
-                let p = Vector3::from(random_unit::<3>(&mut rng));
-                let n = (-p + 0.3 * Vector3::from(random_unit::<3>(&mut rng))).normalize();
-                let mu = 0.2 + 0.6 * rng.random::<f64>();
-                let model = match (case + i) % 4 {
-                    0 => ContactModel::Fpc,
-                    1 | 2 => ContactModel::Pcwf { mu },
-                    _ => ContactModel::Sfce { mu, mu_s: 0.2 },
-                };
-                SpatialContact::new(p, n, model, None).unwrap()
-            })
-            .collect();
-        let g = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap();
+        let g = random_spatial(case, &mut rng);
         for crit in [Criterion::W1, Criterion::WM] {
             let d = g.distance(crit);
             fc += d.force_closure as usize;
@@ -120,6 +126,89 @@ fn spatial_random_grasps_beat_dense_sampling() {
         fc >= 4,
         "too few force-closure cases ({fc}) to exercise the nonconvex branch"
     );
+}
+
+/// A loose certificate (`tol = 1e-3`) stops the global search early; the Newton polish of the
+/// KKT system then returns the same value as the tight default in (nearly) every grasp, and the
+/// two certified intervals always overlap.
+#[test]
+fn loose_tolerance_keeps_the_value() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(99);
+    let loose = DistanceOptions {
+        tol: 1e-3,
+        ..Default::default()
+    };
+    let (mut fc, mut same) = (0, 0);
+    for case in 0..120 {
+        let g = random_spatial(case, &mut rng);
+        for crit in [Criterion::W1, Criterion::WM] {
+            let tight = g.distance(crit);
+            let fast = g.distance_with(crit, &loose);
+            let name = format!("case {case} {crit:?}");
+            let eps = 1e-12 * (1.0 + tight.d.abs());
+            assert_eq!(tight.force_closure, fast.force_closure, "{name}");
+            assert!(
+                fast.d <= tight.bound + eps,
+                "{name}: {} > {}",
+                fast.d,
+                tight.bound
+            );
+            assert!(
+                tight.d <= fast.bound + eps,
+                "{name}: {} > {}",
+                tight.d,
+                fast.bound
+            );
+            if !tight.force_closure {
+                continue;
+            }
+            fc += 1;
+            assert!(fast.certified, "{name}");
+            assert!(fast.gap() <= 1e-3 * fast.d.abs() + eps, "{name}");
+            if (fast.d - tight.d).abs() <= 1e-9 * tight.d.abs() {
+                same += 1;
+            }
+        }
+    }
+    assert!(fc >= 40, "only {fc} force-closure cases");
+    assert!(
+        same * 100 >= fc * 95,
+        "loose tolerance changed the value in {} of {fc} force-closure cases",
+        fc - same
+    );
+}
+
+/// Newton's method on the KKT system converges from a perturbed optimum back to the certified
+/// value, including faces where a whole friction disc touches (4-contact `W_c^M`).
+#[test]
+fn active_set_newton_recovers_the_optimum() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut checked = 0;
+    for case in 0..60 {
+        let g = random_spatial(case, &mut rng);
+        for crit in [Criterion::W1, Criterion::WM] {
+            let d = g.distance(crit);
+            if !d.force_closure || !d.certified {
+                continue;
+            }
+            let set = g.wrench_set(crit, Cone::Exact);
+            let r = -d.d;
+            let mut nu: [f64; 6] = (-d.u).into();
+            let kick = random_unit::<6>(&mut rng);
+            for k in 0..6 {
+                nu[k] += 1e-4 * kick[k];
+            }
+            let (_, h) = active_set::active_set_newton(&set, nu, 1e-2 * r);
+            assert!(
+                h >= r * (1.0 - 1e-10),
+                "case {case} {crit:?}: {h} below {r}"
+            );
+            if h <= r * (1.0 + 1e-12) {
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 30, "Newton recovered only {checked} optima");
 }
 
 #[test]

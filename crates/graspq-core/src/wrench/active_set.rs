@@ -1,175 +1,534 @@
-//! Local solution of the force-closure problem `min_{‖ν‖=1} h_W(ν)` (ZQ eqs. 36–37 in max form)
-//! by an active-set Newton method on its optimality condition.
+//! Local solution of the force-closure problem `r = min_{‖ν‖=1} h_W(ν)` (ZQ eqs. 36–37 in max
+//! form) by an active-set Newton method on its KKT system in the polar form.
 //!
-//! At a local minimum `ν*` with value `r`, the face of `W` touched by the supporting hyperplane
-//! `{x : ν*ᵀx = r}` is spanned by the support points `x_p(ν*)` of a few *pieces* `p` (contacts
-//! for `W_c^1`; contact subsets, whose Minkowski sums generate `W_c^M`, eqs. 39–40), and the
-//! foot of the perpendicular from the origin lies in it: `r ν* = Σ w_p x_p(ν*)`, `w ≥ 0`,
-//! `Σ w = 1` (KKT). Hence `ν*` is a fixed point of
-//! `F(ν) = normalise(minnorm aff{x_p(ν)}) − ν`, which Newton's method (finite-difference
-//! Jacobian, 6×6 or 3×3) solves quadratically also on the curved parts of `W`, where a polytope
-//! needs very many points. Pieces with negative weight are dropped, pieces whose support value
-//! exceeds the face are added, until the point is a KKT point. The value `h_W(ν)` returned is
-//! always evaluated exactly at the returned `ν` (an attained upper bound of `r`).
+//! With `u = ν / h_W(ν)` the problem reads `1/r = max ‖u‖` subject to `h_W(u) ≤ 1`, where
+//!
+//! * `W_c^1` (eq. 38): `h_W = max_i h_i`, one constraint `h_i(u) ≤ 1` per contact;
+//! * `W_c^M` (eqs. 39–40, the `O(m)` form): `h_W = Σ_i max(0, h_i)`, one constraint
+//!   `Σ_{i∈P} h_i(u) ≤ 1` over the contacts `P` with `h_i > 0`, and `h_i(u) = 0` for the
+//!   contacts `Z` on the switch, whose sets `conv(0 ∪ W_i)` touch with a whole segment.
+//!
+//! On an active set the KKT conditions are `u = Σ_c λ_c ∇g_c(u)` and `g_c(u) = 0`: the foot of
+//! the perpendicular from the origin on the touched face is a combination of support points
+//! `x_i = ∇h_i` (eqs. 46–47). A contact *term* touches either at its support point or — when
+//! `ν` is normal to the affine hull of `W_i`, the apex of its polar cone, where the support
+//! point is undetermined — with the whole of `W_i` (*flat*: `h_i(u) = aᵢᵀu` and `dᵀu = 0` for
+//! its tangential columns `d`, with free multipliers). Newton's method uses the exact residual
+//! and the Jacobian `[[I − Σ λ ∇²g, −∇g], [∇gᵀ, 0]]`, the Hessians `∇²h_i = ∂x_i/∂u` by forward
+//! differences of the closed-form support points; it converges quadratically on the curved
+//! parts of `W`, where a polytope needs very many points. Between Newton solves the active set
+//! changes by the signs of the multipliers (and, for flat terms, whether the combination lies in
+//! `W_i`) and by the most violated contact.
+//!
+//! The method is local. It only tightens an attained value: the returned `h_W(ν)` is evaluated
+//! at the returned `ν` over the whole set, so it is an upper bound of `r` whatever the active
+//! set, and callers keep it only when it improves on what they had.
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
 use super::aggregate::{Criterion, WrenchSet};
-use super::linalg::{axpy, norm, scale, solve, sub};
-use super::nearest_point::affine_min;
+use super::contact::ContactModel;
+use super::linalg::{dot, norm, scale};
+use super::support::contact_support;
+use nalgebra::{DMatrix, DVector};
 
-fn foot<const D: usize>(
-    set: &WrenchSet<'_, D>,
-    pieces: &[u64],
-    nu: &[f64; D],
-) -> Option<([f64; D], Vec<f64>)> {
-    let pts: Vec<[f64; D]> = pieces.iter().map(|&p| set.piece_support(p, nu).1).collect();
-    affine_min(&pts)
+/// Rows beyond `D` allowed in the KKT system (dependent rows of flat contacts, see [`newton`]).
+const MAX_ROWS: usize = 2;
+
+/// A contact in a constraint, touching at a point or flat (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Term {
+    contact: usize,
+    flat: bool,
 }
 
-fn residual<const D: usize>(
-    set: &WrenchSet<'_, D>,
-    pieces: &[u64],
-    nu: &[f64; D],
-) -> Option<[f64; D]> {
-    let (y, _) = foot(set, pieces, nu)?;
-    let ny = norm(&y);
-    if ny.is_nan() || ny <= 0.0 {
-        return None;
+/// `Σ_terms h(u) = rhs` with one multiplier, plus the flat terms' tangential rows.
+#[derive(Debug, Clone, PartialEq)]
+struct Con {
+    terms: Vec<Term>,
+    rhs: f64,
+}
+
+/// The tangential columns of contact `i` (the directions of `W_i`'s affine hull).
+fn flat_dirs<const D: usize>(set: &WrenchSet<'_, D>, i: usize) -> Vec<[f64; D]> {
+    let c = &set.cols[i];
+    match c.model {
+        ContactModel::Fpc => vec![],
+        ContactModel::Pcwf { .. } if D == 3 => vec![c.b],
+        ContactModel::Pcwf { .. } => vec![c.b, c.c],
+        _ => vec![c.b, c.c, c.s],
     }
-    Some(sub(&scale(1.0 / ny, &y), nu))
 }
 
-/// Near-active pieces at `ν` within `delta` of the maximum (module docs).
-pub fn near_active<const D: usize>(set: &WrenchSet<'_, D>, nu: &[f64; D], delta: f64) -> Vec<u64> {
-    let h = set.contact_values(nu);
-    let m = h.len().min(64);
-    let mut out = Vec::new();
-    match set.criterion {
-        Criterion::W1 => {
-            let hmax = h.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            for (i, &v) in h.iter().enumerate().take(m) {
-                if v >= hmax - delta {
-                    out.push(1u64 << i);
+/// Whether `λ a + Σ α_k d_k` is `λ` times a point of `W_i` (the friction laws, eqs. 1–4).
+fn in_cone(model: ContactModel, lam: f64, alpha: &[f64]) -> bool {
+    let slack = 1e-9 * lam.abs() + 1e-300;
+    let t = alpha.iter().take(2).map(|a| a * a).sum::<f64>().sqrt();
+    let s = alpha.get(2).copied().unwrap_or(0.0);
+    match model {
+        ContactModel::Fpc => true,
+        ContactModel::Pcwf { mu } => t <= mu * lam + slack,
+        ContactModel::Sfcl { mu, mu_s } => t * mu_s + s.abs() * mu <= mu * mu_s * lam + slack,
+        ContactModel::Sfce { mu, mu_s } => (t * mu_s).hypot(s * mu) <= mu * mu_s * lam + slack,
+    }
+}
+
+fn rows_of<const D: usize>(set: &WrenchSet<'_, D>, c: &Con) -> usize {
+    1 + c
+        .terms
+        .iter()
+        .filter(|t| t.flat)
+        .map(|t| flat_dirs(set, t.contact).len())
+        .sum::<usize>()
+}
+
+fn rows<const D: usize>(set: &WrenchSet<'_, D>, cons: &[Con]) -> usize {
+    cons.iter().map(|c| rows_of(set, c)).sum()
+}
+
+/// The KKT residual `[(u − Σ λ ∇g)/‖u‖ ; g(u)]` and, when asked, its Jacobian (module docs).
+fn kkt<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    cons: &[Con],
+    u: &[f64; D],
+    z: &[f64],
+    jacobian: bool,
+) -> (DVector<f64>, Option<DMatrix<f64>>) {
+    let n = z.len();
+    let ul = norm(u).max(f64::MIN_POSITIVE);
+    let mut f = DVector::zeros(D + n);
+    let mut jac = jacobian.then(|| DMatrix::zeros(D + n, D + n));
+    let mut comb = [0.0; D];
+    let step = 1e-7 * ul;
+    let mut row = D;
+    // One row: value `v`, gradient `g`, multiplier z[row − D].
+    let mut put =
+        |row: usize, v: f64, g: &[f64; D], comb: &mut [f64; D], jac: &mut Option<DMatrix<f64>>| {
+            let lam = z[row - D];
+            for r in 0..D {
+                comb[r] += lam * g[r];
+            }
+            f[row] = v;
+            if let Some(j) = jac.as_mut() {
+                for r in 0..D {
+                    j[(r, row)] = -g[r] / ul;
+                    j[(row, r)] = g[r];
                 }
             }
-        }
-        Criterion::WM => {
-            let base: u64 = (0..m)
-                .filter(|&i| h[i] > 0.0)
-                .fold(0, |s, i| s | (1u64 << i));
-            if base == 0 {
-                return near_active(
-                    &WrenchSet {
-                        criterion: Criterion::W1,
-                        ..*set
-                    },
-                    nu,
-                    delta,
-                );
-            }
-            out.push(base);
-            for (i, &v) in h.iter().enumerate().take(m) {
-                if v.abs() <= delta {
-                    let t = base ^ (1u64 << i);
-                    if t != 0 {
-                        out.push(t);
-                    }
+        };
+    for c in cons {
+        let main = row;
+        let lam = z[main - D];
+        let (mut v, mut g) = (-c.rhs, [0.0; D]);
+        let mut extra: Vec<[f64; D]> = Vec::new();
+        for t in &c.terms {
+            let col = &set.cols[t.contact];
+            if t.flat {
+                v += dot(&col.a, u);
+                for r in 0..D {
+                    g[r] += col.a[r];
                 }
-            }
-        }
-    }
-    out.truncate(D + 1);
-    out
-}
-
-/// Active-set Newton from `nu0` with the initial pieces; returns `(ν, h_W(ν))`.
-pub fn active_set_newton<const D: usize>(
-    set: &WrenchSet<'_, D>,
-    nu0: [f64; D],
-    pieces: Vec<u64>,
-) -> ([f64; D], f64) {
-    let mut nu = nu0;
-    let mut best = (nu0, set.support(&nu0).0);
-    let mut pieces = pieces;
-    if set.cols.len() > 64 || pieces.is_empty() {
-        return best;
-    }
-    let scale_r = set.radius().max(f64::MIN_POSITIVE);
-    for _outer in 0..12 {
-        // Newton on F(ν) = 0 for the current pieces.
-        for _ in 0..20 {
-            let Some(f) = residual(set, &pieces, &nu) else {
-                break;
-            };
-            let fn0 = norm(&f);
-            if fn0 < 1e-14 {
-                break;
-            }
-            let hstep = 1e-7;
-            let mut jac = [[0.0; D]; D];
-            let mut ok = true;
-            for k in 0..D {
-                let mut p = nu;
-                p[k] += hstep;
-                match residual(set, &pieces, &p) {
-                    Some(fp) => {
+                extra.extend(flat_dirs(set, t.contact));
+            } else {
+                let (h, x) = contact_support(col, u, set.cone);
+                v += h;
+                for r in 0..D {
+                    g[r] += x[r];
+                }
+                if let Some(j) = jac.as_mut() {
+                    for k in 0..D {
+                        let mut w = *u;
+                        w[k] += step;
+                        let (_, xk) = contact_support(col, &w, set.cone);
                         for r in 0..D {
-                            jac[r][k] = (fp[r] - f[r]) / hstep;
+                            j[(r, k)] -= lam * (xk[r] - x[r]) / step / ul;
                         }
                     }
-                    None => {
-                        ok = false;
-                        break;
-                    }
                 }
             }
-            if !ok {
-                break;
-            }
-            let Some(delta) = solve(jac, scale(-1.0, &f), D, 1e-14) else {
-                break;
+        }
+        put(main, v, &g, &mut comb, &mut jac);
+        row += 1;
+        for d in &extra {
+            put(row, dot(d, u), d, &mut comb, &mut jac);
+            row += 1;
+        }
+    }
+    for r in 0..D {
+        f[r] = (u[r] - comb[r]) / ul;
+        if let Some(j) = jac.as_mut() {
+            j[(r, r)] += 1.0 / ul;
+        }
+    }
+    (f, jac)
+}
+
+/// Newton's method on the KKT system of a fixed active set: the final `(u, z)` and whether
+/// the residual vanished.
+fn newton<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    cons: &[Con],
+    mut u: [f64; D],
+    mut z: Vec<f64>,
+) -> ([f64; D], Vec<f64>, bool) {
+    for _ in 0..30 {
+        let (f, jac) = kkt(set, cons, &u, &z, true);
+        let fn0 = f.norm();
+        if !fn0.is_finite() {
+            return (u, z, false);
+        }
+        if fn0 <= 1e-14 {
+            return (u, z, true);
+        }
+        let Some(jac) = jac else {
+            return (u, z, false);
+        };
+        // LU first; least squares when it fails: two flat contacts' rows are dependent (forces
+        // at two points exert no moment about the line through them), so the Jacobian may be
+        // rank deficient.
+        let lu = jac
+            .clone()
+            .lu()
+            .solve(&(-&f))
+            .filter(|d| d.iter().all(|v| v.is_finite()));
+        let mut steps = lu.into_iter().collect::<Vec<_>>();
+        let mut moved = false;
+        let mut tried_svd = false;
+        while !moved {
+            let Some(delta) = steps.pop() else {
+                if tried_svd {
+                    break;
+                }
+                tried_svd = true;
+                match jac.clone().svd(true, true).solve(&(-&f), 1e-13) {
+                    Ok(d) if d.iter().all(|v| v.is_finite()) => steps.push(d),
+                    _ => break,
+                }
+                continue;
             };
             let mut t = 1.0;
-            let mut moved = false;
-            for _ in 0..8 {
-                let c = axpy(&nu, t, &delta);
-                let c = scale(1.0 / norm(&c), &c);
-                if let Some(fc) = residual(set, &pieces, &c) {
-                    if norm(&fc) < fn0 {
-                        nu = c;
-                        moved = true;
-                        break;
-                    }
+            for _ in 0..12 {
+                let mut uc = u;
+                for r in 0..D {
+                    uc[r] += t * delta[r];
+                }
+                let zc: Vec<f64> = z
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| v + t * delta[D + k])
+                    .collect();
+                if kkt(set, cons, &uc, &zc, false).0.norm() < (1.0 - 1e-4 * t) * fn0 {
+                    (u, z, moved) = (uc, zc, true);
+                    break;
                 }
                 t *= 0.5;
             }
-            if !moved {
-                break;
+        }
+        if !moved {
+            return (u, z, fn0 <= 1e-12);
+        }
+    }
+    let ok = kkt(set, cons, &u, &z, false).0.norm() <= 1e-12;
+    (u, z, ok)
+}
+
+/// Least-squares multipliers of the first block at `u` (Newton's starting multipliers).
+fn initial_multipliers<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    cons: &[Con],
+    u: &[f64; D],
+) -> Vec<f64> {
+    let n = rows(set, cons);
+    let zero = vec![0.0; n];
+    // With zero multipliers the Jacobian's block ∂F1/∂z is −∇g/‖u‖.
+    let Some(jac) = kkt(set, cons, u, &zero, true).1 else {
+        return zero;
+    };
+    let ul = norm(u);
+    let g = DMatrix::from_fn(D, n, |r, c| -jac[(r, D + c)] * ul);
+    match g
+        .svd(true, true)
+        .solve(&DVector::from_column_slice(u), 1e-12)
+    {
+        Ok(sol) if sol.iter().all(|v| v.is_finite()) => sol.iter().copied().collect(),
+        _ => zero,
+    }
+}
+
+/// One active-set change after a converged Newton solve, or `None` at a KKT point.
+fn update<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    cons: &mut Vec<Con>,
+    u: &[f64; D],
+    z: &[f64],
+) -> Option<()> {
+    let wm = set.criterion == Criterion::WM;
+    let zs: f64 = z
+        .iter()
+        .map(|v| v.abs())
+        .sum::<f64>()
+        .max(f64::MIN_POSITIVE);
+    let neg = -1e-12 * zs;
+    let lam0 = z[0];
+    // Dual feasibility, constraint by constraint.
+    let mut row = 0;
+    let mut worst: Option<(f64, usize)> = None;
+    for (k, c) in cons.iter().enumerate() {
+        let lam = z[row];
+        if lam < neg && worst.is_none_or(|w| lam < w.0) {
+            worst = Some((lam, k));
+        }
+        row += rows_of(set, c);
+    }
+    if let Some((_, k)) = worst {
+        if k == 0 && wm || cons.len() == 1 {
+            return None; // the main constraint itself: not a local solution here
+        }
+        cons.remove(k);
+        return Some(());
+    }
+    // Flat terms whose combination leaves W_i touch at a point instead; for W_c^M a contact on
+    // the switch whose multiplier exceeds the main one joins the main constraint.
+    let mut row = 0;
+    for k in 0..cons.len() {
+        let lam = z[row];
+        let mut r = row + 1;
+        for ti in 0..cons[k].terms.len() {
+            let t = cons[k].terms[ti];
+            if t.flat {
+                let nd = flat_dirs(set, t.contact).len();
+                if !in_cone(set.cols[t.contact].model, lam, &z[r..r + nd]) {
+                    cons[k].terms[ti].flat = false;
+                    return Some(());
+                }
+                r += nd;
             }
+        }
+        if wm && k > 0 && lam > lam0 * (1.0 + 1e-12) {
+            let c = cons.remove(k);
+            cons[0].terms.extend(c.terms);
+            return Some(());
+        }
+        row += rows_of(set, &cons[k]);
+    }
+    // Primal feasibility: the most violated contact joins (W_c^1: its own constraint; W_c^M: a
+    // switch constraint `h_i = 0`, or a main term that went negative moves to the switch).
+    let ul = norm(u);
+    let nu = scale(1.0 / ul, u);
+    let h: Vec<f64> = set
+        .cols
+        .iter()
+        .map(|c| contact_support(c, &nu, set.cone).0 * ul)
+        .collect();
+    let member = |i: usize| cons.iter().any(|c| c.terms.iter().any(|t| t.contact == i));
+    let room = rows(set, cons) < D;
+    if wm {
+        let total: f64 = h.iter().map(|v| v.max(0.0)).sum();
+        if total <= 1.0 + 1e-12 {
+            return None;
+        }
+        if let Some(ti) = cons[0].terms.iter().position(|t| h[t.contact] < -1e-12) {
+            let t = cons[0].terms.remove(ti);
+            if cons[0].terms.is_empty() {
+                return None;
+            }
+            cons.push(Con {
+                terms: vec![t],
+                rhs: 0.0,
+            });
+            return Some(());
+        }
+        let cand = (0..h.len())
+            .filter(|&i| !member(i) && h[i] > 1e-12)
+            .max_by(|&a, &b| h[a].total_cmp(&h[b]))?;
+        room.then(|| {
+            cons.push(Con {
+                terms: vec![Term {
+                    contact: cand,
+                    flat: false,
+                }],
+                rhs: 0.0,
+            })
+        })
+    } else {
+        let cand = (0..h.len())
+            .filter(|&i| !member(i) && h[i] > 1.0 + 1e-12)
+            .max_by(|&a, &b| h[a].total_cmp(&h[b]))?;
+        room.then(|| {
+            cons.push(Con {
+                terms: vec![Term {
+                    contact: cand,
+                    flat: false,
+                }],
+                rhs: 1.0,
+            })
+        })
+    }
+}
+
+/// One active-set run from the unit `nu0` (value `h0`); the best attained `(ν, h_W(ν))` and
+/// whether the run ended at a KKT point.
+fn run<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    nu0: [f64; D],
+    h0: f64,
+    mut cons: Vec<Con>,
+) -> ([f64; D], f64, bool) {
+    let mut best = (nu0, h0);
+    let mut u = scale(1.0 / h0, &nu0);
+    let mut z = initial_multipliers(set, &cons, &u);
+    for _change in 0..3 * D {
+        if cons.is_empty() || rows(set, &cons) > MAX_ROWS + D {
+            break;
+        }
+        let (u1, z1, converged) = newton(set, &cons, u, z.clone());
+        let nu = scale(1.0 / norm(&u1), &u1);
+        if !nu.iter().all(|v| v.is_finite()) {
+            break;
         }
         let h = set.support(&nu).0;
         if h < best.1 {
             best = (nu, h);
         }
-        // Active-set update.
-        let Some((y, w)) = foot(set, &pieces, &nu) else {
+        if !converged {
+            // Probably a constraint too many (e.g. a near-active contact that does not touch):
+            // drop the least active single-contact point constraint and start again.
+            let first = usize::from(set.criterion == Criterion::WM);
+            let Some(k) = (first..cons.len())
+                .rev()
+                .find(|&k| cons[k].terms.len() == 1 && !cons[k].terms[0].flat)
+            else {
+                break;
+            };
+            if cons.len() == 1 {
+                break;
+            }
+            cons.remove(k);
+            u = scale(1.0 / h0, &nu0);
+            z = initial_multipliers(set, &cons, &u);
+            continue;
+        }
+        u = u1;
+        if update(set, &mut cons, &u, &z1).is_none() {
+            return (best.0, best.1, h <= best.1);
+        }
+        z = initial_multipliers(set, &cons, &u);
+    }
+    (best.0, best.1, false)
+}
+
+/// An active set with its terms at a point, then with the one and the two terms whose support
+/// points are least determined at `ν` (smallest tangential part) lying flat.
+fn flat_variants<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    nu0: &[f64; D],
+    base: Vec<Con>,
+) -> Vec<Vec<Con>> {
+    let mut order: Vec<(f64, usize, usize)> = Vec::new();
+    for (k, c) in base.iter().enumerate() {
+        for (ti, t) in c.terms.iter().enumerate() {
+            let dirs = flat_dirs(set, t.contact);
+            if dirs.is_empty() {
+                continue;
+            }
+            let tn: f64 = dirs.iter().map(|d| dot(d, nu0).powi(2)).sum::<f64>().sqrt();
+            let sn: f64 = dirs.iter().map(|d| dot(d, d)).sum::<f64>().sqrt();
+            order.push((tn / sn.max(f64::MIN_POSITIVE), k, ti));
+        }
+    }
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut tries = vec![base.clone()];
+    for nflat in 1..=2.min(order.len()) {
+        let mut c = base.clone();
+        for &(_, k, ti) in order.iter().take(nflat) {
+            c[k].terms[ti].flat = true;
+        }
+        // Keep the rows within bounds: drop the least active single-term constraints.
+        while rows(set, &c) > MAX_ROWS + D && c.len() > 1 {
+            match c.iter().rposition(|x| x.terms.iter().all(|t| !t.flat)) {
+                Some(k) if k > 0 || set.criterion == Criterion::W1 => {
+                    c.remove(k);
+                }
+                _ => break,
+            }
+        }
+        if rows(set, &c) <= MAX_ROWS + D {
+            tries.push(c);
+        }
+    }
+    tries
+}
+
+/// Active-set Newton from `nu0`, the contacts within `delta` of touching forming the first
+/// active set; returns `(ν, h_W(ν))`, the best attained value seen (never worse than at `nu0`).
+/// Tries the contacts all touching at a point, then the one and the two whose support points
+/// are least determined lying flat.
+pub fn active_set_newton<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    nu0: [f64; D],
+    delta: f64,
+) -> ([f64; D], f64) {
+    let nu0 = scale(1.0 / norm(&nu0), &nu0);
+    let h0 = set.support(&nu0).0;
+    let best = (nu0, h0);
+    if !h0.is_finite() || h0 <= 0.0 || !nu0.iter().all(|v| v.is_finite()) {
+        return best;
+    }
+    let h = set.contact_values(&nu0);
+    let point = |i| Term {
+        contact: i,
+        flat: false,
+    };
+    // First active sets: W_c^1 the contacts near the maximum; W_c^M the contacts clearly
+    // positive in the main constraint and those near zero on the switch, for a few widths of
+    // "near" (a loose start cannot tell a small positive value from a switch).
+    let bases: Vec<Vec<Con>> = match set.criterion {
+        Criterion::W1 => {
+            let mut near: Vec<usize> = (0..h.len()).filter(|&i| h[i] >= h0 - delta).collect();
+            near.sort_by(|&a, &b| h[b].total_cmp(&h[a]));
+            near.truncate(D);
+            let single = |i| Con {
+                terms: vec![point(i)],
+                rhs: 1.0,
+            };
+            vec![near.into_iter().map(single).collect()]
+        }
+        Criterion::WM => {
+            let mut out: Vec<Vec<Con>> = Vec::new();
+            for width in [delta / 30.0, delta / 3.0, delta] {
+                let main: Vec<Term> = (0..h.len()).filter(|&i| h[i] > width).map(point).collect();
+                if main.is_empty() {
+                    continue;
+                }
+                let mut cons = vec![Con {
+                    terms: main,
+                    rhs: 1.0,
+                }];
+                let mut sw: Vec<usize> = (0..h.len()).filter(|&i| h[i].abs() <= width).collect();
+                sw.sort_by(|&a, &b| h[a].abs().total_cmp(&h[b].abs()));
+                sw.truncate(D - 1);
+                cons.extend(sw.into_iter().map(|i| Con {
+                    terms: vec![point(i)],
+                    rhs: 0.0,
+                }));
+                if !out.contains(&cons) {
+                    out.push(cons);
+                }
+            }
+            out
+        }
+    };
+    let mut tries = Vec::new();
+    for base in bases {
+        tries.extend(flat_variants(set, &nu0, base));
+    }
+    let mut best = best;
+    for cons in tries {
+        let (nu, hv, kkt_point) = run(set, nu0, h0, cons);
+        if hv < best.1 {
+            best = (nu, hv);
+        }
+        if kkt_point {
             break;
-        };
-        let r = norm(&y);
-        let (wmin, jmin) =
-            w.iter().enumerate().fold(
-                (f64::INFINITY, 0),
-                |a, (j, &v)| if v < a.0 { (v, j) } else { a },
-            );
-        if wmin < -1e-12 && pieces.len() > 1 {
-            pieces.remove(jmin);
-            continue;
         }
-        let (hfull, _, piece) = set.support_piece(&nu);
-        if hfull > r + 1e-13 * scale_r && !pieces.contains(&piece) && pieces.len() <= D {
-            pieces.push(piece);
-            continue;
-        }
-        break;
     }
     best
 }

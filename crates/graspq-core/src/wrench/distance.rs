@@ -12,10 +12,14 @@
 //! 2. Otherwise [`inscribed_radius`] (EPA-style inner polytope) on the requested set gives
 //!    `r ∈ [r_lo, r_hi]` globally; `d = −r_hi` is attained at `u = −ν_best`, and `−r_lo` bounds
 //!    the true value from above.
+//! 3. With exact cones, [`active_set_newton`] then solves the KKT system of the face the search
+//!    ended on (polar form, quadratic convergence, whole friction discs lying flat on the face
+//!    handled), so `d` is the optimum of the certified region to machine precision rather than
+//!    to `tol`. This makes `tol` a speed knob: it sets the width of the global certificate only.
 //!
 //! The returned `d` is always the objective at the returned `u` (`q(u*) = d` exactly), so it is a
 //! lower bound of the true maximum; `bound` is a certified upper bound.
-use super::active_set::{active_set_newton, near_active};
+use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
@@ -23,6 +27,7 @@ use super::linalg::scale;
 use super::nearest_point::{Nearest, nearest_point};
 use super::polish::polish;
 use super::support::Cone;
+use crate::error::{GraspqError, Result};
 use nalgebra::SVector;
 
 /// Options of the maximiser.
@@ -30,7 +35,13 @@ use nalgebra::SVector;
 pub struct DistanceOptions {
     /// Exact or linearised cones.
     pub cone: Cone,
-    /// Relative width of the certified interval at which the search stops.
+    /// Relative width of the certified interval at which the global search stops
+    /// (`bound − d ≤ tol·|d|`). With exact cones the value `d` is then polished by Newton's
+    /// method on the KKT system of the touched face ([`super::active_set`]), so a loose `tol`
+    /// still returns the local optimum of the certified region to machine precision; the
+    /// certificate only says that no other optimum is better by more than `tol`. Grasps that
+    /// are not force closure are always solved to the default width (a cheap convex problem);
+    /// linearised cones get no polish, their `d` is within `tol`.
     pub tol: f64,
     /// Iteration limit of each phase (support points added).
     pub max_iter: usize,
@@ -43,6 +54,31 @@ impl Default for DistanceOptions {
             tol: 1e-10,
             max_iter: 300,
         }
+    }
+}
+
+impl DistanceOptions {
+    /// Checks options that come from a user: `0 < tol < 1`, `max_iter ≥ 1`, and at least three
+    /// edges for linearised cones.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |item: &str, requirement: &str, value: f64| GraspqError::OutOfRange {
+            item: item.into(),
+            index: 0,
+            requirement: requirement.into(),
+            value,
+        };
+        if !(self.tol > 0.0 && self.tol < 1.0) {
+            return Err(bad("tol", "in (0, 1)", self.tol));
+        }
+        if self.max_iter == 0 {
+            return Err(bad("max_iter", ">= 1", 0.0));
+        }
+        if let Cone::Linearised { edges } = self.cone {
+            if edges < 3 {
+                return Err(bad("cone_edges", ">= 3", edges as f64));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -82,7 +118,10 @@ pub fn distance_of<const D: usize>(
         criterion: Criterion::W1,
         cone: opts.cone,
     };
-    match nearest_point(&set1, opts.tol, opts.max_iter) {
+    // The convex (separated) case is cheap, so it is always solved to the default width: the
+    // value does not depend on a loose `tol` there either.
+    let gjk_tol = opts.tol.min(DistanceOptions::default().tol);
+    match nearest_point(&set1, gjk_tol, opts.max_iter) {
         Nearest::Separated {
             u,
             lower,
@@ -112,6 +151,17 @@ pub fn distance_of<const D: usize>(
                     iterations: it2,
                 } => {
                     let (mut nu_b, mut r_hi) = (nu, upper);
+                    let gap = (upper - lower).max(0.0);
+                    if opts.cone == Cone::Exact && gap > 1e-15 * upper.abs() {
+                        // The value of the certified region exactly: Newton on the KKT system
+                        // of the near-active pieces (the EPA phase leaves `gap` in the value).
+                        let delta = (3.0 * (gap * upper.abs()).sqrt())
+                            .clamp(1e-9 * upper.abs(), upper.abs());
+                        let (n2, h2) = active_set_newton(&set, nu_b, delta);
+                        if h2 < r_hi {
+                            (nu_b, r_hi) = (n2, h2);
+                        }
+                    }
                     if !converged {
                         // Tighten the attained value locally: ascent, active-set Newton, ascent.
                         let delta = (upper - lower).max(1e-9 * upper.abs());
@@ -119,8 +169,7 @@ pub fn distance_of<const D: usize>(
                         if -q1 < r_hi {
                             (nu_b, r_hi) = (scale(-1.0, &u1), -q1);
                         }
-                        let (n2, h2) =
-                            active_set_newton(&set, nu_b, near_active(&set, &nu_b, delta));
+                        let (n2, h2) = active_set_newton(&set, nu_b, delta);
                         if h2 < r_hi {
                             (nu_b, r_hi) = (n2, h2);
                         }
