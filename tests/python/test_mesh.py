@@ -174,3 +174,23 @@ def test_load_obj_and_stl(tmp_path):
         lines += ["endloop", "endfacet"]
     (tmp_path / "box.stl").write_text("\n".join(lines + ["endsolid b"]) + "\n")
     assert gq.Mesh.load(tmp_path / "box.stl").volume == pytest.approx(m.volume, rel=1e-6)
+
+
+def test_score_tol_keeps_the_values_and_rejects_bad_tol():
+    b = gq.Box([5.0, -3.0, 2.0], [40.0, 15.0, 15.0])
+    r, n, _, _ = b.contact(np.array([[2, 0, 30], [3, 0, 30], [4, -25, 0], [5, -25, 0]], dtype=float))
+    tight, loose = gq.score(b, r, n, mu=0.2), gq.score(b, r, n, mu=0.2, tol=1e-3)
+    assert loose["force_closure"] and tight["force_closure"]
+    for k in ("w1", "wm", "wm_graspit"):
+        assert loose[k] == pytest.approx(tight[k], rel=1e-9, abs=0), k
+    # ZQ Example 1's grasp: a known miss of the core's polish for d(0, W_c^1) at tol = 1e-3
+    # (see test_wrench.POLISH_MISS); the value is still within the certificate's width
+    assert loose["w1_graspit"] == pytest.approx(tight["w1_graspit"], rel=1e-3, abs=0)
+    batch = gq.score_batch(b, np.stack([r, r]), np.stack([n, n]), mu=0.2, tol=1e-3)
+    for k in ("w1", "wm", "w1_graspit", "wm_graspit"):
+        np.testing.assert_array_equal(batch[k], [loose[k]] * 2)
+    for bad in (0.0, -1.0, 1.5, math.nan):
+        with pytest.raises(gq.OutOfRangeError, match="tol"):
+            gq.score(b, r, n, mu=0.2, tol=bad)
+        with pytest.raises(gq.OutOfRangeError, match="tol"):
+            gq.score_batch(b, np.stack([r]), np.stack([n]), mu=0.2, tol=bad)

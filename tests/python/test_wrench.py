@@ -145,3 +145,82 @@ def test_enumeration_too_large():
     g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[0], n[0])])
     with pytest.raises(gq.OutOfRangeError):
         g.q_wm_enumerated(np.ones(6))
+
+
+
+def tetra_sphere_grasp() -> gq.Grasp:
+    """Four PCwF contacts (mu = 0.5) at a regular tetrahedron's vertices on the unit sphere,
+    normals inward: force closure."""
+    v = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], dtype=float) / math.sqrt(3)
+    return gq.Grasp([gq.Contact.pcwf(p, -p, 0.5) for p in v])
+
+
+def zq_example1() -> gq.Grasp:
+    return cuboid(40.0, 40.0)
+
+
+# The core polishes the exact-cone value after a loose search, so `d` should not depend on
+# `tol`; ZQ Example 1's d(0, W_c^1) at tol = 1e-3 is a known miss of the polish (off by
+# ~3e-4 relative, inside the certificate): strict, so the mark must go when the core fixes it.
+POLISH_MISS = pytest.mark.xfail(
+    strict=True, reason="core: Newton polish misses ZQ Example 1's d(0, W_c^1) at tol=1e-3"
+)
+
+
+@pytest.mark.parametrize(
+    "make, crit",
+    [
+        (tetra_sphere_grasp, "w1"),
+        (tetra_sphere_grasp, "wm"),
+        (zq_example1, "wm"),
+        pytest.param(zq_example1, "w1", marks=POLISH_MISS),
+    ],
+)
+def test_loose_tol_same_value_wider_certificate(make, crit):
+    g = make()
+    tight, loose = g.distance(crit), g.distance(crit, tol=1e-3)
+    assert tight.force_closure and loose.force_closure
+    # the certificate of width tol, and both intervals hold the true distance
+    assert loose.certified
+    assert loose.d <= loose.bound and loose.bound - loose.d <= 1e-3 * abs(loose.d)
+    assert loose.gap == pytest.approx(loose.bound - loose.d)
+    assert tight.d <= loose.bound and loose.d <= tight.bound
+    # None is the core default; positional order (criterion, cone_edges, tol) is kept
+    assert g.distance(crit, None, None).d == tight.d
+    assert g.distance(crit, None, 1e-3).d == loose.d
+    # the value itself does not depend on tol
+    assert loose.d == pytest.approx(tight.d, rel=1e-9, abs=0)
+
+
+def test_tol_in_batch_equals_per_grasp_calls():
+    p, n = sphere_batch(12, 4)
+    for crit in ("w1", "wm"):
+        d, u = gq.distance_batch(p, n, 0.5, criterion=crit, return_u=True, tol=1e-3)
+        # positional: tol is the last parameter, after return_u
+        d_pos = gq.distance_batch(p, n, 0.5, crit, "pcwf", None, None, None, None, None, None, False, 1e-3)
+        np.testing.assert_array_equal(d, d_pos)
+        for k in range(12):
+            g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
+            r = g.distance(crit, tol=1e-3)
+            assert d[k] == r.d
+            np.testing.assert_array_equal(u[k], r.u)
+            if r.force_closure and r.certified:
+                assert r.bound - r.d <= 1e-3 * abs(r.d)
+        # the default batch is the tol=None batch
+        np.testing.assert_array_equal(
+            gq.distance_batch(p, n, 0.5, criterion=crit), gq.distance_batch(p, n, 0.5, criterion=crit, tol=None)
+        )
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, 1.0, 1.5, math.nan, math.inf])
+def test_bad_tol_is_out_of_range_naming_tol(bad):
+    g = tetra_sphere_grasp()
+    p, n = sphere_batch(2, 4)
+    for call in (
+        lambda: g.distance("w1", tol=bad),
+        lambda: g.distance("wm", cone_edges=8, tol=bad),
+        lambda: gq.distance_batch(p, n, 0.5, tol=bad),
+    ):
+        with pytest.raises(gq.OutOfRangeError, match=r"tol\[0\] must be in \(0, 1\)"):
+            call()
+    assert issubclass(gq.OutOfRangeError, ValueError)

@@ -7,6 +7,9 @@
 //! Each variant runs `--repeats` rounds, each timing the 1-thread batch call and then the
 //! N-thread one, so drift on a shared machine hits both alike; the table reports the medians of
 //! the rounds' throughputs and the speedup as their ratio.
+//!
+//! `--tol` is the certificate width of every distance (default: the core's 1e-10); the header
+//! line states it, since a loose tol (the value is polished regardless) changes the timings.
 use graspq_core::wrench as w;
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{Rng, SeedableRng};
@@ -33,6 +36,10 @@ pub struct Args {
     /// Timing rounds per variant (each: 1 thread, then N threads); the table reports medians.
     #[arg(long, default_value_t = 3)]
     pub repeats: usize,
+    /// Relative width of the certified interval at which each distance's search stops
+    /// (`bound − d ≤ tol·|d|`), in (0, 1).
+    #[arg(long, default_value_t = w::DistanceOptions::default().tol)]
+    pub tol: f64,
 }
 
 /// Median of `v` (mean of the two middle values for an even length); `None` if empty.
@@ -100,6 +107,11 @@ pub fn run(args: Args) -> Result<(), String> {
     if args.edges < 3 {
         return Err("--edges must be >= 3".into());
     }
+    let base = w::DistanceOptions {
+        tol: args.tol,
+        ..Default::default()
+    };
+    base.validate().map_err(|e| format!("--tol: {e}"))?;
     let threads = args
         .threads
         .unwrap_or_else(rayon::current_num_threads)
@@ -125,8 +137,8 @@ pub fn run(args: Args) -> Result<(), String> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").map_err(|e| e.to_string())?,
     );
     println!(
-        "graspq bench: {} random PCwF grasps (mu = 0.5) per contact count, seed {}",
-        args.count, args.seed
+        "graspq bench: {} random PCwF grasps (mu = 0.5) per contact count, seed {}, tol {:e}",
+        args.count, args.seed, base.tol
     );
     println!(
         "{:>8} {:>9} {:>13} {:>13} {:>14} {:>7} {:>9} {:>12} {:>8}",
@@ -146,10 +158,7 @@ pub fn run(args: Args) -> Result<(), String> {
             .map(|g| spatial_grasp(&p, &n, g, m))
             .collect::<Result<Vec<_>, _>>()?;
         for (name, crit, cone) in variants {
-            let options = w::DistanceOptions {
-                cone,
-                ..Default::default()
-            };
+            let options = w::DistanceOptions { cone, ..base };
             let spec = w::BatchSpec {
                 dim: 3,
                 grasps: args.count,
@@ -228,8 +237,8 @@ pub fn run(args: Args) -> Result<(), String> {
     }
     bar.finish_and_clear();
     println!(
-        "medians of {} rounds; per-grasp medians single-threaded",
-        args.repeats
+        "medians of {} rounds; per-grasp medians single-threaded; tol {:e}",
+        args.repeats, base.tol
     );
     Ok(())
 }

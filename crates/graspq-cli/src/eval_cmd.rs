@@ -1,5 +1,5 @@
-//! `graspq eval FILE.json [--json]`: the wrench-space distances of ZQ (eqs. 36–37) and the
-//! classic grasp-matrix metrics of one grasp described in JSON (schema in the README).
+//! `graspq eval FILE.json [--json] [--tol X]`: the wrench-space distances of ZQ (eqs. 36–37)
+//! and the classic grasp-matrix metrics of one grasp described in JSON (schema in the README).
 use graspq_core::wrench as w;
 use nalgebra::{Vector2, Vector3};
 use serde::Deserialize;
@@ -13,6 +13,12 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Relative width of the certified interval at which the search stops
+    /// (`bound − d ≤ tol·|d|`), in (0, 1). The exact-cone value `d` is polished afterwards
+    /// whatever tol, so a loose tol (e.g. 1e-3) is faster and in nearly all grasps gives the
+    /// same `d`, with a certificate of width tol.
+    #[arg(long, default_value_t = w::DistanceOptions::default().tol)]
+    pub tol: f64,
 }
 
 /// One contact of the JSON input.
@@ -69,6 +75,11 @@ fn dim_err(i: usize, what: &str, len: usize) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<(), String> {
+    let base = w::DistanceOptions {
+        tol: args.tol,
+        ..Default::default()
+    };
+    base.validate().map_err(|e| format!("--tol: {e}"))?;
     let text = std::fs::read_to_string(&args.file)
         .map_err(|e| format!("cannot read {}: {e}", args.file.display()))?;
     let g: GraspIn =
@@ -159,7 +170,7 @@ pub fn run(args: Args) -> Result<(), String> {
         }
         let frame = w::TorqueFrame::from_options(g.torque_origin.as_deref(), g.length_scale);
         let grasp = w::SpatialGrasp::new(cs, frame).map_err(|e| e.to_string())?;
-        rows = distance_rows(&criteria, &cones, |c, o| grasp.distance_with(c, o));
+        rows = distance_rows(&criteria, &cones, &base, |c, o| grasp.distance_with(c, o));
         (
             grasp.classic_metrics(),
             grasp.length_scale(),
@@ -190,7 +201,7 @@ pub fn run(args: Args) -> Result<(), String> {
         }
         let frame = w::TorqueFrame::from_options(g.torque_origin.as_deref(), g.length_scale);
         let grasp = w::PlanarGrasp::new(cs, frame).map_err(|e| e.to_string())?;
-        rows = distance_rows(&criteria, &cones, |c, o| grasp.distance_with(c, o));
+        rows = distance_rows(&criteria, &cones, &base, |c, o| grasp.distance_with(c, o));
         (
             grasp.classic_metrics(),
             grasp.length_scale(),
@@ -204,6 +215,7 @@ pub fn run(args: Args) -> Result<(), String> {
             "form": if classic { "classic" } else { "invariant" },
             "length_scale": r,
             "torque_origin": r0,
+            "tol": base.tol,
             "distances": rows,
             "min_singular_value": metrics.min_singular_value,
             "isotropy": metrics.isotropy,
@@ -215,10 +227,11 @@ pub fn run(args: Args) -> Result<(), String> {
         );
     } else {
         println!(
-            "grasp of {} {} contacts, {} form (length scale {r:.6}, torque origin {r0:?})",
+            "grasp of {} {} contacts, {} form (length scale {r:.6}, torque origin {r0:?}), tol {:e}",
             g.contacts.len(),
             if planar { "planar" } else { "spatial" },
-            if classic { "classic" } else { "invariant" }
+            if classic { "classic" } else { "invariant" },
+            base.tol
         );
         println!(
             "{:<10} {:<14} {:>14} {:>14} {:>14} {:>10}",
@@ -251,22 +264,18 @@ pub fn cone_name(cone: w::Cone) -> String {
     }
 }
 
-/// One row per (criterion, cone): the distance computed by `distance` (planar or spatial grasp).
+/// One row per (criterion, cone): the distance computed by `distance` (planar or spatial grasp)
+/// with the options `base` on that cone.
 fn distance_rows<const D: usize>(
     criteria: &[w::Criterion],
     cones: &[w::Cone],
+    base: &w::DistanceOptions,
     distance: impl Fn(w::Criterion, &w::DistanceOptions) -> w::Distance<D>,
 ) -> Vec<Row> {
     let mut rows = Vec::new();
     for &crit in criteria {
         for &cone in cones {
-            let d = distance(
-                crit,
-                &w::DistanceOptions {
-                    cone,
-                    ..Default::default()
-                },
-            );
+            let d = distance(crit, &w::DistanceOptions { cone, ..*base });
             rows.push(Row {
                 criterion: match crit {
                     w::Criterion::W1 => "w1".into(),

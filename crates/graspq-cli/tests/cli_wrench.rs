@@ -164,3 +164,130 @@ fn demo_zq_example1_reproduces_the_argmins_and_writes_the_grid() {
     assert_eq!(csv.lines().count(), 1 + 21 * 21);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The `(criterion, cone) -> (d, bound, certified)` rows of `graspq eval --json`.
+fn eval_rows(v: &serde_json::Value) -> Vec<(String, String, f64, f64, bool)> {
+    v["distances"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["criterion"].as_str().unwrap().to_string(),
+                r["cone"].as_str().unwrap().to_string(),
+                r["d"].as_f64().unwrap(),
+                r["bound"].as_f64().unwrap(),
+                r["certified"].as_bool().unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// `graspq eval examples/grasp_cuboid.json --json`, with `--tol` if given.
+fn eval_cuboid(tol: Option<&str>) -> serde_json::Value {
+    let mut cmd = graspq();
+    cmd.arg("eval")
+        .arg(example("grasp_cuboid.json"))
+        .arg("--json");
+    if let Some(t) = tol {
+        cmd.args(["--tol", t]);
+    }
+    json(&mut cmd)
+}
+
+#[test]
+fn eval_tol_loosens_the_certificate_not_the_value() {
+    let (tight, loose) = (eval_cuboid(None), eval_cuboid(Some("1e-3")));
+    assert_eq!(tight["tol"].as_f64(), Some(1e-10));
+    assert_eq!(loose["tol"].as_f64(), Some(1e-3));
+    let (a, b) = (eval_rows(&tight), eval_rows(&loose));
+    assert_eq!(a.len(), 4);
+    assert_eq!(b.len(), 4);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((&x.0, &x.1), (&y.0, &y.1));
+        let (d, bound) = (y.2, y.3);
+        // the loose certificate has width tol, and both intervals hold the true distance
+        assert!(y.4 && d < 0.0 && d <= bound, "{y:?}");
+        assert!(bound - d <= 1e-3 * d.abs(), "{y:?}");
+        assert!(x.2 <= bound && d <= x.3, "{x:?} vs {y:?}");
+        // the exact-cone value is polished whatever tol; d(0, W_c^1) here is a known miss of
+        // the core's polish (see the ignored test below), checked to the certificate's width
+        let rel = if x.1 == "exact" && x.0 == "wm" {
+            1e-9
+        } else {
+            1e-3
+        };
+        assert!((d - x.2).abs() <= rel * x.2.abs(), "{x:?} vs {y:?}");
+    }
+    // the table states the tol too
+    let s = ok(graspq()
+        .arg("eval")
+        .arg(example("grasp_cuboid.json"))
+        .args(["--tol", "1e-3"]));
+    assert!(s.lines().next().unwrap().ends_with("tol 1e-3"), "{s}");
+}
+
+/// The core's claim for every exact-cone row; ZQ Example 1's d(0, W_c^1) at tol = 1e-3 comes
+/// out ~3e-4 relative below the default's (inside the certificate). Run with `--ignored`.
+#[test]
+#[ignore = "core: the Newton polish misses ZQ Example 1's d(0, W_c^1) at tol = 1e-3"]
+fn eval_tol_exact_values_match_the_default_to_1e9() {
+    let (a, b) = (
+        eval_rows(&eval_cuboid(None)),
+        eval_rows(&eval_cuboid(Some("1e-3"))),
+    );
+    for (x, y) in a.iter().zip(&b).filter(|(x, _)| x.1 == "exact") {
+        assert!((y.2 - x.2).abs() <= 1e-9 * x.2.abs(), "{x:?} vs {y:?}");
+    }
+}
+
+#[test]
+fn eval_and_bench_reject_bad_tol_with_status_2() {
+    for bad in ["0", "-1", "1.5", "1", "NaN"] {
+        let err = fails(
+            graspq()
+                .arg("eval")
+                .arg(example("grasp_cuboid.json"))
+                .arg(format!("--tol={bad}")),
+        );
+        assert!(
+            err.contains("--tol") && err.contains("tol[0] must be in (0, 1)"),
+            "{bad}: {err}"
+        );
+    }
+    let err = fails(graspq().args(["bench", "--count", "3", "--contacts", "4", "--tol", "0"]));
+    assert!(err.contains("tol[0] must be in (0, 1)"), "{err}");
+}
+
+#[test]
+fn bench_reports_the_tol_used() {
+    let s = ok(graspq().args([
+        "bench",
+        "--count",
+        "3",
+        "--contacts",
+        "4",
+        "--threads",
+        "2",
+        "--tol",
+        "1e-3",
+    ]));
+    let first = s.lines().next().unwrap();
+    assert!(first.ends_with(", tol 1e-3"), "{s}");
+    assert!(
+        s.contains("medians of 3 rounds; per-grasp medians single-threaded; tol 1e-3"),
+        "{s}"
+    );
+    let rows = s
+        .lines()
+        .filter(|l| {
+            l.split_whitespace()
+                .next()
+                .is_some_and(|c| c.parse::<usize>().is_ok())
+        })
+        .count();
+    assert_eq!(rows, 4, "{s}");
+    // and the default is the core's
+    let s = ok(graspq().args(["bench", "--count", "2", "--contacts", "4", "--repeats", "1"]));
+    assert!(s.contains("tol 1e-10"), "{s}");
+}

@@ -391,11 +391,20 @@ fn contacts_from(
         .collect()
 }
 
-fn score_opts(kn: f64, kt: f64, stiffness: bool) -> gs::ScoreOptions {
-    gs::ScoreOptions {
+/// The options of [`score`] / [`score_batch`]; `tol` (None = the core default) is the distance
+/// maximiser's certificate width, checked by [`w::DistanceOptions::validate`].
+fn score_opts(kn: f64, kt: f64, stiffness: bool, tol: Option<f64>) -> PyResult<gs::ScoreOptions> {
+    let base = gs::ScoreOptions::default();
+    let distance = w::DistanceOptions {
+        tol: tol.unwrap_or(base.distance.tol),
+        ..base.distance
+    };
+    py(distance.validate())?;
+    Ok(gs::ScoreOptions {
         springs: if stiffness { Some((kn, kt)) } else { None },
-        ..Default::default()
-    }
+        distance,
+        ..base
+    })
 }
 
 fn score_dict<'py>(py_: Python<'py>, s: &gs::GraspScore) -> PyResult<Bound<'py, PyDict>> {
@@ -417,9 +426,11 @@ fn score_dict<'py>(py_: Python<'py>, s: &gs::GraspScore) -> PyResult<Bound<'py, 
 
 /// Scores one grasp on `object` (a Mesh or primitive): `{"w1", "wm", "force_closure",
 /// "w1_graspit", "wm_graspit", "q"}` — ZQ distances in the invariant frame and in GraspIt!'s
-/// (centre of mass, max radius), and LBR's `Q` for linear springs `kn`, `kt`.
+/// (centre of mass, max radius), and LBR's `Q` for linear springs `kn`, `kt`. `tol` (in
+/// (0, 1); None = 1e-10) is the distances' certificate width, as in `Grasp.distance`: the
+/// values are polished afterwards, so a loose `tol` mainly saves time.
 #[pyfunction]
-#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true))]
+#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None))]
 #[allow(clippy::too_many_arguments)]
 fn score<'py>(
     py_: Python<'py>,
@@ -432,6 +443,7 @@ fn score<'py>(
     kn: f64,
     kt: f64,
     stiffness: bool,
+    tol: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let geo = geometry_of(object)?;
     let (m, _, p) = rows(points, "points", &[3])?;
@@ -444,14 +456,16 @@ fn score<'py>(
         ));
     }
     let c = py(contacts_from(&p, &n, model_of(contact, mu, mu_s)?))?;
-    let s = py(py_.detach(|| gs::score(&geo, &c, &score_opts(kn, kt, stiffness))))?;
+    let o = score_opts(kn, kt, stiffness, tol)?;
+    let s = py(py_.detach(|| gs::score(&geo, &c, &o)))?;
     score_dict(py_, &s)
 }
 
 /// Scores `B` grasps of `m` contacts on one object (`points`, `normals` of shape `(B, m, 3)`)
-/// on all cores with the GIL released: a dict of `(B,)` arrays with the keys of [`score`].
+/// on all cores with the GIL released: a dict of `(B,)` arrays with the keys of `score`
+/// (`tol` as there).
 #[pyfunction]
-#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true))]
+#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None))]
 #[allow(clippy::too_many_arguments)]
 fn score_batch<'py>(
     py_: Python<'py>,
@@ -464,6 +478,7 @@ fn score_batch<'py>(
     kn: f64,
     kt: f64,
     stiffness: bool,
+    tol: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let geo = geometry_of(object)?;
     let a = dense(points)?;
@@ -476,7 +491,7 @@ fn score_batch<'py>(
     }
     let (bn, m) = (a.shape[0], a.shape[1]);
     let model = model_of(contact, mu, mu_s)?;
-    let opts = score_opts(kn, kt, stiffness);
+    let opts = score_opts(kn, kt, stiffness, tol)?;
     // Building the B·m contacts is part of the batch work: also without the GIL.
     let scores = py(py_.detach(|| {
         let grasps = (0..bn)

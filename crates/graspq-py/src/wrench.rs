@@ -269,11 +269,17 @@ fn cone(edges: Option<usize>) -> PyResult<w::Cone> {
     }
 }
 
-fn opts(edges: Option<usize>) -> PyResult<w::DistanceOptions> {
-    Ok(w::DistanceOptions {
+/// The distance options of `cone_edges` and `tol` (None = the core default), checked by
+/// [`w::DistanceOptions::validate`] so that a bad `tol` raises `OutOfRangeError` naming it.
+fn opts(edges: Option<usize>, tol: Option<f64>) -> PyResult<w::DistanceOptions> {
+    let d = w::DistanceOptions::default();
+    let o = w::DistanceOptions {
         cone: cone(edges)?,
-        ..Default::default()
-    })
+        tol: tol.unwrap_or(d.tol),
+        ..d
+    };
+    py(o.validate())?;
+    Ok(o)
 }
 
 /// Every contact's inner value when all are of the kind `pick` accepts.
@@ -338,15 +344,22 @@ impl PyGrasp {
     }
 
     /// `d(0, W_c^1)` (`"w1"`) or `d(0, W_c^M)` (`"wm"`), exact cones unless `cone_edges` is given.
-    #[pyo3(signature = (criterion="w1", cone_edges=None))]
+    ///
+    /// `tol` (in (0, 1); None = 1e-10) is the relative width of the certificate at which the
+    /// global search stops: `bound - d <= tol * |d|` when `certified`. With exact cones the
+    /// value `d` is polished by Newton's method afterwards whatever `tol`, so a loose `tol`
+    /// (e.g. 1e-3) is faster and returns the same `d` in nearly all grasps; only the
+    /// certificate is wider.
+    #[pyo3(signature = (criterion="w1", cone_edges=None, tol=None))]
     fn distance(
         &self,
         py_: Python<'_>,
         criterion: &str,
         cone_edges: Option<usize>,
+        tol: Option<f64>,
     ) -> PyResult<PyDistance> {
         let crit = py(w::Criterion::from_str(criterion))?;
-        let o = opts(cone_edges)?;
+        let o = opts(cone_edges, tol)?;
         Ok(match &self.inner {
             AnyGrasp::Spatial(g) => to_py(py_.detach(|| g.distance_with(crit, &o))),
             AnyGrasp::Planar(g) => to_py(py_.detach(|| g.distance_with(crit, &o))),
@@ -441,9 +454,10 @@ fn batch3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<(usize, usize, usize, 
 }
 
 /// `d(0, W)` for a batch of grasps with `m` contacts each; the GIL is released and the work
-/// runs on rayon (`threads` = size of a local pool; None = all cores).
+/// runs on rayon (`threads` = size of a local pool; None = all cores). `tol` is the
+/// certificate width of `Grasp.distance` (None = 1e-10).
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false))]
+#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None))]
 #[allow(clippy::too_many_arguments)]
 fn distance_batch<'py>(
     py_: Python<'py>,
@@ -459,6 +473,7 @@ fn distance_batch<'py>(
     threads: Option<usize>,
     tangents: Option<&Bound<'py, PyAny>>,
     return_u: bool,
+    tol: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let (b, m, dim, p) = batch3(points, "points")?;
     let (b2, m2, dim2, n) = batch3(normals, "normals")?;
@@ -495,7 +510,7 @@ fn distance_batch<'py>(
         torque_origin: origin.as_deref(),
         length_scale,
         criterion: py(w::Criterion::from_str(criterion))?,
-        options: opts(cone_edges)?,
+        options: opts(cone_edges, tol)?,
     };
     let r = py(py_.detach(|| w::distance_batch(&spec, threads)))?;
     let d = vec1(py_, r.d).into_any().unbind();

@@ -177,7 +177,10 @@ class Grasp:
         length_scale: Optional[float] = None,
     ) -> Grasp: ...
     def distance(
-        self, criterion: str = "w1", cone_edges: Optional[int] = None
+        self,
+        criterion: str = "w1",
+        cone_edges: Optional[int] = None,
+        tol: Optional[float] = None,
     ) -> Distance: ...
     def objective(
         self, u: _ArrayLike, criterion: str = "w1", cone_edges: Optional[int] = None
@@ -207,6 +210,7 @@ def distance_batch(
     threads: Optional[int] = None,
     tangents: Optional[_ArrayLike] = None,
     return_u: bool = False,
+    tol: Optional[float] = None,
 ) -> Any: ...
 
 # ---- fixture
@@ -321,6 +325,7 @@ def score(
     kn: float = 1.0,
     kt: float = 1.0,
     stiffness: bool = True,
+    tol: Optional[float] = None,
 ) -> dict[str, Any]: ...
 def score_batch(
     object: Union[Mesh, Primitive],
@@ -332,6 +337,7 @@ def score_batch(
     kn: float = 1.0,
     kt: float = 1.0,
     stiffness: bool = True,
+    tol: Optional[float] = None,
 ) -> dict[str, _NDArrayF]: ...
 def optimize_grasp(
     object: Union[Mesh, list[Primitive]],
