@@ -162,18 +162,13 @@ def zq_example1() -> gq.Grasp:
 # The core polishes the exact-cone value after a loose search, so `d` should not depend on
 # `tol`; ZQ Example 1's d(0, W_c^1) at tol = 1e-3 is a known miss of the polish (off by
 # ~3e-4 relative, inside the certificate): strict, so the mark must go when the core fixes it.
-POLISH_MISS = pytest.mark.xfail(
-    strict=True, reason="core: Newton polish misses ZQ Example 1's d(0, W_c^1) at tol=1e-3"
-)
-
-
 @pytest.mark.parametrize(
     "make, crit",
     [
         (tetra_sphere_grasp, "w1"),
         (tetra_sphere_grasp, "wm"),
         (zq_example1, "wm"),
-        pytest.param(zq_example1, "w1", marks=POLISH_MISS),
+        (zq_example1, "w1"),
     ],
 )
 def test_loose_tol_same_value_wider_certificate(make, crit):

@@ -210,13 +210,8 @@ fn eval_tol_loosens_the_certificate_not_the_value() {
         assert!(y.4 && d < 0.0 && d <= bound, "{y:?}");
         assert!(bound - d <= 1e-3 * d.abs(), "{y:?}");
         assert!(x.2 <= bound && d <= x.3, "{x:?} vs {y:?}");
-        // the exact-cone value is polished whatever tol; d(0, W_c^1) here is a known miss of
-        // the core's polish (see the ignored test below), checked to the certificate's width
-        let rel = if x.1 == "exact" && x.0 == "wm" {
-            1e-9
-        } else {
-            1e-3
-        };
+        // the exact-cone value is polished whatever tol; linearised rows are within tol
+        let rel = if x.1 == "exact" { 1e-9 } else { 1e-3 };
         assert!((d - x.2).abs() <= rel * x.2.abs(), "{x:?} vs {y:?}");
     }
     // the table states the tol too
@@ -225,20 +220,6 @@ fn eval_tol_loosens_the_certificate_not_the_value() {
         .arg(example("grasp_cuboid.json"))
         .args(["--tol", "1e-3"]));
     assert!(s.lines().next().unwrap().ends_with("tol 1e-3"), "{s}");
-}
-
-/// The core's claim for every exact-cone row; ZQ Example 1's d(0, W_c^1) at tol = 1e-3 comes
-/// out ~3e-4 relative below the default's (inside the certificate). Run with `--ignored`.
-#[test]
-#[ignore = "core: the Newton polish misses ZQ Example 1's d(0, W_c^1) at tol = 1e-3"]
-fn eval_tol_exact_values_match_the_default_to_1e9() {
-    let (a, b) = (
-        eval_rows(&eval_cuboid(None)),
-        eval_rows(&eval_cuboid(Some("1e-3"))),
-    );
-    for (x, y) in a.iter().zip(&b).filter(|(x, _)| x.1 == "exact") {
-        assert!((y.2 - x.2).abs() <= 1e-9 * x.2.abs(), "{x:?} vs {y:?}");
-    }
 }
 
 #[test]

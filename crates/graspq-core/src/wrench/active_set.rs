@@ -169,7 +169,8 @@ fn newton<const D: usize>(
     mut u: [f64; D],
     mut z: Vec<f64>,
 ) -> ([f64; D], Vec<f64>, bool) {
-    for _ in 0..30 {
+    let mut history: Vec<f64> = Vec::new();
+    for it in 0..30 {
         let (f, jac) = kkt(set, cons, &u, &z, true);
         let fn0 = f.norm();
         if !fn0.is_finite() {
@@ -178,30 +179,39 @@ fn newton<const D: usize>(
         if fn0 <= 1e-14 {
             return (u, z, true);
         }
+        // Newton converges fast or not at all: slow progress means a wrong active set.
+        if it >= 6 && fn0 > 0.5 * history[it - 3] {
+            return (u, z, false);
+        }
+        history.push(fn0);
         let Some(jac) = jac else {
             return (u, z, false);
         };
-        // LU first; least squares when it fails: two flat contacts' rows are dependent (forces
-        // at two points exert no moment about the line through them), so the Jacobian may be
-        // rank deficient.
-        let lu = jac
-            .clone()
-            .lu()
-            .solve(&(-&f))
-            .filter(|d| d.iter().all(|v| v.is_finite()));
-        let mut steps = lu.into_iter().collect::<Vec<_>>();
+        // LU first; least squares when it fails (two flat contacts' rows are dependent: forces
+        // at two points exert no moment about the line through them, so the Jacobian may be
+        // rank deficient); then Levenberg–Marquardt steps of growing damping, which still
+        // descend on ‖F‖ from starts outside Newton's basin.
+        let jtj = jac.transpose() * &jac;
+        let jtf = jac.transpose() * &f;
+        let scale_j = jtj.diagonal().amax().max(f64::MIN_POSITIVE);
+        let candidate = |k: usize| -> Option<DVector<f64>> {
+            let d = match k {
+                0 => jac.clone().lu().solve(&(-&f))?,
+                1 => jac.clone().svd(true, true).solve(&(-&f), 1e-13).ok()?,
+                _ => {
+                    let damp = scale_j * 10f64.powi(2 * (k as i32) - 12);
+                    let mut m = jtj.clone();
+                    for i in 0..m.nrows() {
+                        m[(i, i)] += damp;
+                    }
+                    m.cholesky()?.solve(&(-&jtf))
+                }
+            };
+            d.iter().all(|v| v.is_finite()).then_some(d)
+        };
         let mut moved = false;
-        let mut tried_svd = false;
-        while !moved {
-            let Some(delta) = steps.pop() else {
-                if tried_svd {
-                    break;
-                }
-                tried_svd = true;
-                match jac.clone().svd(true, true).solve(&(-&f), 1e-13) {
-                    Ok(d) if d.iter().all(|v| v.is_finite()) => steps.push(d),
-                    _ => break,
-                }
+        for k in 0..8 {
+            let Some(delta) = candidate(k) else {
                 continue;
             };
             let mut t = 1.0;
@@ -220,6 +230,9 @@ fn newton<const D: usize>(
                     break;
                 }
                 t *= 0.5;
+            }
+            if moved {
+                break;
             }
         }
         if !moved {
