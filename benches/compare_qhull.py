@@ -7,13 +7,15 @@ linearised primitive wrenches exactly as GraspIt!/Dex-Net do (edge j = n + mu (c
 sin t_j t), wrench (f, (r - o) x f / L) with o = 0, L = 1), and computes
 
 * scipy: the qhull epsilon = smallest facet offset of the convex hull (0 if not force closure);
-* graspq: -d(0, W_c^1) of the same linearised grasp (classic form), and the exact-cone value.
+* graspq: -d(0, W_c^1) of the same linearised grasp (classic form), and the exact-cone value,
+  with the default certificate (tol 1e-10) and with a loose one (`--tol`, default 1e-3; the
+  value is the same up to ~1e-9 in nearly every grasp, only the certificate is wider).
 
 It checks that the two epsilons agree (1e-9 relative for force-closure grasps) and prints the
 time per grasp and the speed ratio measured in this one run. scipy is a benchmark-only
 dependency: `pip install scipy` next to the graspq wheel.
 
-    python benches/compare_qhull.py [--count 50] [--seed 1]
+    python benches/compare_qhull.py [--count 50] [--seed 1] [--tol 1e-3]
 """
 
 import argparse
@@ -54,11 +56,12 @@ def main():
     ap.add_argument("--count", type=int, default=50)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--edges", type=int, default=8)
+    ap.add_argument("--tol", type=float, default=1e-3)
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
     mu = 0.5
     print(f"{args.count} random PCwF grasps per row, mu = {mu}, {args.edges}-edge cones, seed {args.seed}")
-    print(f"{'m':>3} {'FC':>6} {'max rel diff':>13} {'qhull ms':>10} {'graspq lin ms':>14} {'ratio':>8} {'graspq exact ms':>16} {'ratio':>8}")
+    print(f"{'m':>3} {'FC':>6} {'max rel diff':>13} {'qhull ms':>10} {'graspq lin ms':>14} {'ratio':>8} {'graspq exact ms':>16} {'ratio':>8} {'exact tol=' + format(args.tol, 'g') + ' ms':>19} {'ratio':>8}")
     for m in (4, 8, 16):
         p, n, t = grasps(rng, args.count, m)
         t0 = time.perf_counter()
@@ -70,11 +73,14 @@ def main():
         t0 = time.perf_counter()
         gq.distance_batch(p, n, mu, tangents=t, torque_origin=[0.0, 0.0, 0.0], length_scale=1.0, threads=1)
         te = (time.perf_counter() - t0) / args.count
+        t0 = time.perf_counter()
+        gq.distance_batch(p, n, mu, tangents=t, torque_origin=[0.0, 0.0, 0.0], length_scale=1.0, threads=1, tol=args.tol)
+        tl = (time.perf_counter() - t0) / args.count
         fc = eps > 0
         ours = np.where(d < 0, -d, 0.0)
         rel = np.abs(ours[fc] - eps[fc]) / eps[fc] if fc.any() else np.zeros(1)
         mismatch = int(np.sum((d < 0) != fc))
-        print(f"{m:>3} {int(fc.sum()):>3}/{args.count:<3} {rel.max():>13.2e} {tq * 1e3:>10.3f} {tg * 1e3:>14.3f} {tq / tg:>8.1f} {te * 1e3:>16.3f} {tq / te:>8.1f}")
+        print(f"{m:>3} {int(fc.sum()):>3}/{args.count:<3} {rel.max():>13.2e} {tq * 1e3:>10.3f} {tg * 1e3:>14.3f} {tq / tg:>8.1f} {te * 1e3:>16.3f} {tq / te:>8.1f} {tl * 1e3:>19.3f} {tq / tl:>8.1f}")
         if rel.max() > 1e-9 or mismatch:
             raise SystemExit(f"epsilon mismatch for m = {m}: max rel diff {rel.max():.3e}, {mismatch} closure disagreements")
 

@@ -119,16 +119,23 @@ fn benches(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("mesh_hammer_search_trial");
     g.sample_size(10);
+    // The default search tolerance (1e-3, values polished by the KKT Newton step) against the
+    // tighter 1e-5 the search used before, as a baseline measured in the same run.
     for (name, crit) in [("w1", SearchCriterion::w1()), ("wm", SearchCriterion::wm())] {
-        let opts = SearchOptions {
-            criterion: crit,
-            starts: 1,
-            screen: 0,
-            ..Default::default()
-        };
-        g.bench_function(name, |b| {
-            b.iter(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap()))
-        });
+        for (suffix, tol) in [("", None), ("_tol_1e-5", Some(1e-5))] {
+            let mut opts = SearchOptions {
+                criterion: crit.clone(),
+                starts: 1,
+                screen: 0,
+                ..Default::default()
+            };
+            if let Some(t) = tol {
+                opts.distance.tol = t;
+            }
+            g.bench_function(format!("{name}{suffix}"), |b| {
+                b.iter(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap()))
+            });
+        }
     }
     g.finish();
 }
