@@ -14,6 +14,7 @@ pub fn score_batch(
 ) -> Vec<Result<GraspScore>> {
     grasps
         .par_iter()
+        .with_max_len(1) // heavy-tailed per-grasp cost: one grasp per task
         .map(|contacts| score(object, contacts, opts))
         .collect()
 }

@@ -178,6 +178,7 @@ pub fn optimize_on_mesh(
         .collect();
     let history: Vec<Trial> = starts
         .into_par_iter()
+        .with_max_len(1) // trials differ widely in cost: one per task
         .map(|s| local_search(mesh, models, s, opts))
         .collect();
     let best = (0..history.len())

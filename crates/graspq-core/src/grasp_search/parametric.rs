@@ -287,6 +287,7 @@ pub fn optimize_parametric(
     let f = |x: &[f64]| value_and_gradient(contacts, &models, x, opts);
     let history: Vec<Trial> = starts
         .par_iter()
+        .with_max_len(1) // trials differ widely in cost: one per task
         .map(|x0| {
             let x0c: Vec<f64> = (0..x0.len()).map(|i| x0[i].clamp(lo[i], hi[i])).collect();
             let start_value = f(&x0c).map_or(f64::INFINITY, |v| v.0);

@@ -1,7 +1,8 @@
 //! Batch evaluation of ZQ eqs. 36–37 over many grasps with the same contact count, on rayon.
 //!
 //! Arrays are flat and row-major (`(B, m, dim)` points and normals), as numpy hands them over.
-//! `threads = Some(n)` runs on a local rayon pool of `n` threads (the global pool is untouched);
+//! `threads = Some(n)` runs on a rayon pool of `n` threads kept for the process (the global pool is
+//! untouched);
 //! `None` uses rayon's global pool (all cores).
 use super::aggregate::Criterion;
 use super::contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact};
@@ -10,6 +11,7 @@ use super::grasp_matrix::{PlanarGrasp, SpatialGrasp, TorqueFrame};
 use crate::error::{GraspqError, Result};
 use nalgebra::{Vector2, Vector3};
 use rayon::prelude::*;
+use std::sync::{Arc, Mutex};
 
 /// The contact model shared by every contact of a batch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -214,7 +216,15 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
             Ok((r.d, r.u.as_slice().to_vec(), r.force_closure))
         }
     };
-    let run = || (0..b).into_par_iter().map(one).collect::<Result<Vec<_>>>();
+    // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take 30× the
+    // median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread idle.
+    let run = || {
+        (0..b)
+            .into_par_iter()
+            .with_max_len(1)
+            .map(one)
+            .collect::<Result<Vec<_>>>()
+    };
     let rows = match threads {
         Some(0) => {
             return Err(GraspqError::OutOfRange {
@@ -224,9 +234,9 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
                 value: 0.0,
             });
         }
-        Some(t) => match rayon::ThreadPoolBuilder::new().num_threads(t).build() {
-            Ok(pool) => pool.install(run)?,
-            Err(_) => run()?,
+        Some(t) => match local_pool(t) {
+            Some(pool) => pool.install(run)?,
+            None => run()?,
         },
         None => run()?,
     };
@@ -240,4 +250,26 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
         out.force_closure.push(fc);
     }
     Ok(out)
+}
+
+/// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
+/// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
+/// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
+fn local_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
+    static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
+    let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
+        return Some(p.clone());
+    }
+    let pool = Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .ok()?,
+    );
+    if pools.len() >= 8 {
+        pools.remove(0);
+    }
+    pools.push((threads, pool.clone()));
+    Some(pool)
 }
