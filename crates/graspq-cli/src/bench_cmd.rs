@@ -1,8 +1,8 @@
 //! `graspq bench`: grasps per second for the ZQ distances on seeded random grasps (4, 8, 16
 //! PCwF contacts, `μ = 0.5`, points uniform on the unit sphere, inward normals), for `w1` and
-//! `wm`, exact and linearised cones, single- and multi-threaded (the batch API on a local
-//! rayon pool), plus the single-threaded median time per grasp (all grasps, and force-closure
-//! grasps only). A progress bar goes to stderr.
+//! `wm`, exact and linearised cones, single- and multi-threaded (the batch API on a rayon
+//! pool of that size), plus the single-threaded median time per grasp (all grasps, and
+//! force-closure grasps only). A progress bar goes to stderr.
 //!
 //! Each variant runs `--repeats` rounds, each timing the 1-thread batch call and then the
 //! N-thread one, so drift on a shared machine hits both alike; the table reports the medians of
