@@ -194,3 +194,19 @@ def test_score_tol_keeps_the_values_and_rejects_bad_tol():
             gq.score(b, r, n, mu=0.2, tol=bad)
         with pytest.raises(gq.OutOfRangeError, match="tol"):
             gq.score_batch(b, np.stack([r]), np.stack([n]), mu=0.2, tol=bad)
+
+
+def test_stiffness_search_on_primitives_uses_the_whole_object():
+    # Q needs the object's hull and centre of mass: a list of primitives is one assembly (a part
+    # listed once per contact counts once), scored like the mesh of the union of the parts.
+    big, small = gq.Sphere([0, 0, 0], 10), gq.Sphere([30, 0, 0], 5)
+    mb, ms = big.to_mesh(48), small.to_mesh(48)
+    union = gq.Mesh(np.vstack([mb.vertices, ms.vertices]), np.vstack([mb.faces, ms.faces + len(mb.vertices)]))
+    x0 = [0.3, 0.2, 0.1, 2.4, -0.4, 4.0, 0.2, 3.0]
+    r = gq.optimize_grasp([big, big, big, small], ["pcwf"] * 4, x0, criterion="q", starts=2, seed=4, mu=0.5, max_iter=5)
+    sc = gq.score(union, r["points"], r["normals"], contact="pcwf", mu=0.5)
+    assert r["value"] < 0
+    assert r["value"] == pytest.approx(-sc["q"], rel=1e-9)
+    # the big sphere alone (what the search used to take) gives a different Q
+    alone = gq.score(big, r["points"], r["normals"], contact="pcwf", mu=0.5)
+    assert abs(alone["q"] - sc["q"]) > 1e-3 * abs(sc["q"])

@@ -640,8 +640,20 @@ fn optimize_grasp<'py>(
                 c
             })
             .collect();
-        // The search's objective needs the whole object for Q: use the first primitive.
-        let crit = criterion_of(criterion, list.iter().next().as_ref(), kn, kt)?;
+        // Q needs the whole object: the assembly of all the primitives.
+        let crit = match criterion.to_ascii_lowercase().as_str() {
+            "q" | "stiffness" => gs::SearchCriterion::Stiffness {
+                kn,
+                kt,
+                object: py(gs::ObjectGeometry::of_primitives(
+                    &contacts
+                        .iter()
+                        .map(|c| c.surface.clone())
+                        .collect::<Vec<_>>(),
+                ))?,
+            },
+            _ => criterion_of(criterion, None, kn, kt)?,
+        };
         let opts = gs::SearchOptions {
             criterion: crit,
             starts,
