@@ -257,11 +257,21 @@ fn initial_multipliers<const D: usize>(
     };
     let ul = norm(u);
     let g = DMatrix::from_fn(D, n, |r, c| -jac[(r, D + c)] * ul);
-    match g
-        .svd(true, true)
-        .solve(&DVector::from_column_slice(u), 1e-12)
-    {
-        Ok(sol) if sol.iter().all(|v| v.is_finite()) => sol.iter().copied().collect(),
+    let b = DVector::from_column_slice(u);
+    // Normal equations by Cholesky with a tiny ridge (cheap, the rows are few; the ridge picks
+    // near-minimum-norm multipliers when rows are dependent); an SVD if that fails.
+    let gtg = g.transpose() * &g;
+    let tiny = 1e-13 * gtg.trace().max(f64::MIN_POSITIVE);
+    let mut m = gtg;
+    for i in 0..n {
+        m[(i, i)] += tiny;
+    }
+    let fast = m
+        .cholesky()
+        .map(|c| c.solve(&(g.transpose() * &b)))
+        .filter(|x| x.iter().all(|v| v.is_finite()));
+    match fast.or_else(|| g.svd(true, true).solve(&b, 1e-12).ok()) {
+        Some(sol) if sol.iter().all(|v| v.is_finite()) => sol.iter().copied().collect(),
         _ => zero,
     }
 }
