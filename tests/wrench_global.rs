@@ -183,7 +183,7 @@ fn loose_tolerance_keeps_the_value() {
 #[test]
 fn active_set_newton_recovers_the_optimum() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
-    let mut checked = 0;
+    let (mut eligible, mut checked) = (0, 0);
     for case in 0..60 {
         let g = random_spatial(case, &mut rng);
         for crit in [Criterion::W1, Criterion::WM] {
@@ -191,6 +191,7 @@ fn active_set_newton_recovers_the_optimum() {
             if !d.force_closure || !d.certified {
                 continue;
             }
+            eligible += 1;
             let set = g.wrench_set(crit, Cone::Exact);
             let r = -d.d;
             let mut nu: [f64; 6] = (-d.u).into();
@@ -208,7 +209,15 @@ fn active_set_newton_recovers_the_optimum() {
             }
         }
     }
-    assert!(checked >= 30, "Newton recovered only {checked} optima");
+    assert!(
+        eligible >= 30,
+        "only {eligible} certified force-closure cases"
+    );
+    // 60 of 61 at the time of writing; the miss still returns a valid upper bound (asserted).
+    assert!(
+        checked * 100 >= eligible * 95,
+        "Newton recovered only {checked} of {eligible} optima"
+    );
 }
 
 #[test]

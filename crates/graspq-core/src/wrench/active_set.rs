@@ -47,6 +47,19 @@ struct Con {
     rhs: f64,
 }
 
+impl Con {
+    /// One contact touching at a point: `h_i(u) = rhs`.
+    fn point(contact: usize, rhs: f64) -> Con {
+        Con {
+            terms: vec![Term {
+                contact,
+                flat: false,
+            }],
+            rhs,
+        }
+    }
+}
+
 /// The tangential columns of contact `i` (the directions of `W_i`'s affine hull).
 fn flat_dirs<const D: usize>(set: &WrenchSet<'_, D>, i: usize) -> Vec<[f64; D]> {
     let c = &set.cols[i];
@@ -359,32 +372,14 @@ fn update<const D: usize>(
             });
             return Some(());
         }
-        let cand = (0..h.len())
-            .filter(|&i| !member(i) && h[i] > 1e-12)
-            .max_by(|&a, &b| h[a].total_cmp(&h[b]))?;
-        room.then(|| {
-            cons.push(Con {
-                terms: vec![Term {
-                    contact: cand,
-                    flat: false,
-                }],
-                rhs: 0.0,
-            })
-        })
-    } else {
-        let cand = (0..h.len())
-            .filter(|&i| !member(i) && h[i] > 1.0 + 1e-12)
-            .max_by(|&a, &b| h[a].total_cmp(&h[b]))?;
-        room.then(|| {
-            cons.push(Con {
-                terms: vec![Term {
-                    contact: cand,
-                    flat: false,
-                }],
-                rhs: 1.0,
-            })
-        })
     }
+    // W_c^1: a contact above the face gets its own constraint; W_c^M: one positive outside the
+    // main constraint goes on the switch first.
+    let (above, rhs) = if wm { (1e-12, 0.0) } else { (1.0 + 1e-12, 1.0) };
+    let cand = (0..h.len())
+        .filter(|&i| !member(i) && h[i] > above)
+        .max_by(|&a, &b| h[a].total_cmp(&h[b]))?;
+    room.then(|| cons.push(Con::point(cand, rhs)))
 }
 
 /// One active-set run from the unit `nu0` (value `h0`); the best attained `(ν, h_W(ν))` and
@@ -508,11 +503,7 @@ pub fn active_set_newton<const D: usize>(
             let mut near: Vec<usize> = (0..h.len()).filter(|&i| h[i] >= h0 - delta).collect();
             near.sort_by(|&a, &b| h[b].total_cmp(&h[a]));
             near.truncate(D);
-            let single = |i| Con {
-                terms: vec![point(i)],
-                rhs: 1.0,
-            };
-            vec![near.into_iter().map(single).collect()]
+            vec![near.into_iter().map(|i| Con::point(i, 1.0)).collect()]
         }
         Criterion::WM => {
             let mut out: Vec<Vec<Con>> = Vec::new();
@@ -528,10 +519,7 @@ pub fn active_set_newton<const D: usize>(
                 let mut sw: Vec<usize> = (0..h.len()).filter(|&i| h[i].abs() <= width).collect();
                 sw.sort_by(|&a, &b| h[a].abs().total_cmp(&h[b].abs()));
                 sw.truncate(D - 1);
-                cons.extend(sw.into_iter().map(|i| Con {
-                    terms: vec![point(i)],
-                    rhs: 0.0,
-                }));
+                cons.extend(sw.into_iter().map(|i| Con::point(i, 0.0)));
                 if !out.contains(&cons) {
                     out.push(cons);
                 }
