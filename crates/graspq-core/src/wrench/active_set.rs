@@ -16,9 +16,11 @@
 //! its tangential columns `d`, with free multipliers). Newton's method uses the exact residual
 //! and the Jacobian `[[I − Σ λ ∇²g, −∇g], [∇gᵀ, 0]]`, the Hessians `∇²h_i = ∂x_i/∂u` by forward
 //! differences of the closed-form support points; it converges quadratically on the curved
-//! parts of `W`, where a polytope needs very many points. Between Newton solves the active set
+//! parts of `W`, where a polytope needs very many points (Levenberg–Marquardt steps take over
+//! when Newton's do not descend, from a loose start). Between Newton solves the active set
 //! changes by the signs of the multipliers (and, for flat terms, whether the combination lies in
-//! `W_i`) and by the most violated contact.
+//! `W_i`) and by the most violated contact; a few first active sets are tried (terms at a point,
+//! then the least determined one or two flat; for `W_c^M` several widths of "on the switch").
 //!
 //! The method is local. It only tightens an attained value: the returned `h_W(ν)` is evaluated
 //! at the returned `ν` over the whole set, so it is an upper bound of `r` whatever the active
@@ -75,12 +77,23 @@ fn flat_dirs<const D: usize>(set: &WrenchSet<'_, D>, i: usize) -> Vec<[f64; D]> 
 fn in_cone(model: ContactModel, lam: f64, alpha: &[f64]) -> bool {
     let slack = 1e-9 * lam.abs() + 1e-300;
     let t = alpha.iter().take(2).map(|a| a * a).sum::<f64>().sqrt();
-    let s = alpha.get(2).copied().unwrap_or(0.0);
+    let s = alpha.get(2).copied().unwrap_or(0.0).abs();
+    // `x / c` of the laws, with a zero coefficient allowing only a zero component.
+    let ratio = |x: f64, c: f64| {
+        if c > 0.0 {
+            x / c
+        } else if x <= slack {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
+    let bound = lam + slack;
     match model {
         ContactModel::Fpc => true,
-        ContactModel::Pcwf { mu } => t <= mu * lam + slack,
-        ContactModel::Sfcl { mu, mu_s } => t * mu_s + s.abs() * mu <= mu * mu_s * lam + slack,
-        ContactModel::Sfce { mu, mu_s } => (t * mu_s).hypot(s * mu) <= mu * mu_s * lam + slack,
+        ContactModel::Pcwf { mu } => ratio(t, mu) <= bound,
+        ContactModel::Sfcl { mu, mu_s } => ratio(t, mu) + ratio(s, mu_s) <= bound,
+        ContactModel::Sfce { mu, mu_s } => ratio(t, mu).hypot(ratio(s, mu_s)) <= bound,
     }
 }
 
@@ -542,4 +555,29 @@ pub fn active_set_newton<const D: usize>(
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_combinations_obey_each_friction_law() {
+        let pcwf = ContactModel::Pcwf { mu: 0.5 };
+        assert!(in_cone(pcwf, 1.0, &[0.3, 0.4]) && !in_cone(pcwf, 1.0, &[0.3, 0.41]));
+        let rigid = ContactModel::Pcwf { mu: 0.0 };
+        assert!(in_cone(rigid, 1.0, &[0.0, 0.0]) && !in_cone(rigid, 1.0, &[1e-3, 0.0]));
+        let sfcl = ContactModel::Sfcl { mu: 0.5, mu_s: 0.2 };
+        assert!(in_cone(sfcl, 2.0, &[0.5, 0.0, 0.2])); // 1 + 1 ≤ 2
+        assert!(!in_cone(sfcl, 2.0, &[0.5, 0.0, 0.21]));
+        // μ_s = 0: no spin moment at all, the disc law alone
+        let no_spin = ContactModel::Sfcl { mu: 0.5, mu_s: 0.0 };
+        assert!(in_cone(no_spin, 1.0, &[0.5, 0.0, 0.0]));
+        assert!(!in_cone(no_spin, 1.0, &[0.6, 0.0, 0.0]));
+        assert!(!in_cone(no_spin, 1.0, &[0.0, 0.0, 1e-3]));
+        let sfce = ContactModel::Sfce { mu: 0.5, mu_s: 0.2 };
+        assert!(in_cone(sfce, 1.0, &[0.3, 0.0, 0.1])); // √(0.36 + 0.25) ≤ 1
+        assert!(!in_cone(sfce, 1.0, &[0.4, 0.0, 0.15])); // √(0.64 + 0.5625) > 1
+        assert!(in_cone(ContactModel::Fpc, 1.0, &[]));
+    }
 }
