@@ -110,6 +110,40 @@ fn rows<const D: usize>(set: &WrenchSet<'_, D>, cons: &[Con]) -> usize {
     cons.iter().map(|c| rows_of(set, c)).sum()
 }
 
+/// Every constraint row at `u` in the order of the multipliers: its value `g(u)` (`Σ h − rhs`
+/// for a constraint, `dᵀu` for a flat term's tangential rows) and its gradient `∇g(u)`.
+fn constraint_rows<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    cons: &[Con],
+    u: &[f64; D],
+) -> Vec<(f64, [f64; D])> {
+    let mut out = Vec::new();
+    for c in cons {
+        let (mut v, mut g) = (-c.rhs, [0.0; D]);
+        let mut extra: Vec<(f64, [f64; D])> = Vec::new();
+        for t in &c.terms {
+            let col = &set.cols[t.contact];
+            let (h, x) = if t.flat {
+                extra.extend(
+                    flat_dirs(set, t.contact)
+                        .into_iter()
+                        .map(|d| (dot(&d, u), d)),
+                );
+                (dot(&col.a, u), col.a)
+            } else {
+                contact_support(col, u, set.cone)
+            };
+            v += h;
+            for r in 0..D {
+                g[r] += x[r];
+            }
+        }
+        out.push((v, g));
+        out.extend(extra);
+    }
+    out
+}
+
 /// The KKT residual `[(u − Σ λ ∇g)/‖u‖ ; g(u)]` and, when asked, its Jacobian (module docs).
 fn kkt<const D: usize>(
     set: &WrenchSet<'_, D>,
@@ -120,71 +154,51 @@ fn kkt<const D: usize>(
 ) -> (DVector<f64>, Option<DMatrix<f64>>) {
     let n = z.len();
     let ul = norm(u).max(f64::MIN_POSITIVE);
+    let rows = constraint_rows(set, cons, u);
     let mut f = DVector::zeros(D + n);
-    let mut jac = jacobian.then(|| DMatrix::zeros(D + n, D + n));
-    let mut comb = [0.0; D];
-    let step = 1e-7 * ul;
-    let mut row = D;
-    // One row: value `v`, gradient `g`, multiplier z[row − D].
-    let mut put =
-        |row: usize, v: f64, g: &[f64; D], comb: &mut [f64; D], jac: &mut Option<DMatrix<f64>>| {
-            let lam = z[row - D];
-            for r in 0..D {
-                comb[r] += lam * g[r];
-            }
-            f[row] = v;
-            if let Some(j) = jac.as_mut() {
-                for r in 0..D {
-                    j[(r, row)] = -g[r] / ul;
-                    j[(row, r)] = g[r];
-                }
-            }
-        };
-    for c in cons {
-        let main = row;
-        let lam = z[main - D];
-        let (mut v, mut g) = (-c.rhs, [0.0; D]);
-        let mut extra: Vec<[f64; D]> = Vec::new();
-        for t in &c.terms {
-            let col = &set.cols[t.contact];
-            if t.flat {
-                v += dot(&col.a, u);
-                for r in 0..D {
-                    g[r] += col.a[r];
-                }
-                extra.extend(flat_dirs(set, t.contact));
-            } else {
-                let (h, x) = contact_support(col, u, set.cone);
-                v += h;
-                for r in 0..D {
-                    g[r] += x[r];
-                }
-                if let Some(j) = jac.as_mut() {
-                    for k in 0..D {
-                        let mut w = *u;
-                        w[k] += step;
-                        let (_, xk) = contact_support(col, &w, set.cone);
-                        for r in 0..D {
-                            j[(r, k)] -= lam * (xk[r] - x[r]) / step / ul;
-                        }
-                    }
-                }
-            }
-        }
-        put(main, v, &g, &mut comb, &mut jac);
-        row += 1;
-        for d in &extra {
-            put(row, dot(d, u), d, &mut comb, &mut jac);
-            row += 1;
-        }
-    }
     for r in 0..D {
-        f[r] = (u[r] - comb[r]) / ul;
-        if let Some(j) = jac.as_mut() {
-            j[(r, r)] += 1.0 / ul;
+        let s: f64 = rows.iter().zip(z).map(|((_, g), l)| l * g[r]).sum();
+        f[r] = (u[r] - s) / ul;
+    }
+    for (k, (v, _)) in rows.iter().enumerate() {
+        f[D + k] = *v;
+    }
+    if !jacobian {
+        return (f, None);
+    }
+    let mut jac = DMatrix::zeros(D + n, D + n);
+    for r in 0..D {
+        jac[(r, r)] = 1.0 / ul;
+    }
+    for (k, (_, g)) in rows.iter().enumerate() {
+        for r in 0..D {
+            jac[(r, D + k)] = -g[r] / ul;
+            jac[(D + k, r)] = g[r];
         }
     }
-    (f, jac)
+    // −Σ λ ∇²h over the point terms (flat rows are linear), by forward differences.
+    let step = 1e-7 * ul;
+    let mut row = 0;
+    for c in cons {
+        let lam = z[row];
+        row += rows_of(set, c);
+        if lam == 0.0 {
+            continue;
+        }
+        for t in c.terms.iter().filter(|t| !t.flat) {
+            let col = &set.cols[t.contact];
+            let (_, x) = contact_support(col, u, set.cone);
+            for k in 0..D {
+                let mut w = *u;
+                w[k] += step;
+                let (_, xk) = contact_support(col, &w, set.cone);
+                for r in 0..D {
+                    jac[(r, k)] -= lam * (xk[r] - x[r]) / step / ul;
+                }
+            }
+        }
+    }
+    (f, Some(jac))
 }
 
 /// Newton's method on the KKT system of a fixed active set: the final `(u, z)` and whether
@@ -275,14 +289,10 @@ fn initial_multipliers<const D: usize>(
     cons: &[Con],
     u: &[f64; D],
 ) -> Vec<f64> {
-    let n = rows(set, cons);
+    let grads = constraint_rows(set, cons, u);
+    let n = grads.len();
     let zero = vec![0.0; n];
-    // With zero multipliers the Jacobian's block ∂F1/∂z is −∇g/‖u‖.
-    let Some(jac) = kkt(set, cons, u, &zero, true).1 else {
-        return zero;
-    };
-    let ul = norm(u);
-    let g = DMatrix::from_fn(D, n, |r, c| -jac[(r, D + c)] * ul);
+    let g = DMatrix::from_fn(D, n, |r, c| grads[c].1[r]);
     let b = DVector::from_column_slice(u);
     // Normal equations by Cholesky with a tiny ridge (cheap, the rows are few; the ridge picks
     // near-minimum-norm multipliers when rows are dependent); an SVD if that fails.
