@@ -150,34 +150,34 @@ pub fn distance_of<const D: usize>(
                     converged,
                     iterations: it2,
                 } => {
-                    let (mut nu_b, mut r_hi) = (nu, upper);
+                    // The best attained `(ν, h_W(ν))`; each refinement below only replaces it
+                    // when it is lower.
+                    let mut best = (nu, upper);
+                    let keep = |best: &mut ([f64; D], f64), n: [f64; D], h: f64| {
+                        if h < best.1 {
+                            *best = (n, h);
+                        }
+                    };
                     let gap = (upper - lower).max(0.0);
-                    if opts.cone == Cone::Exact && gap > 1e-15 * upper.abs() {
-                        // The value of the certified region exactly: Newton on the KKT system
-                        // of the near-active pieces (the EPA phase leaves `gap` in the value).
+                    // At the point budget: first a supergradient ascent (it also helps where
+                    // the Newton step below does not apply, e.g. linearised cones).
+                    if !converged {
+                        let (u1, q1) = polish(&set, scale(-1.0, &nu), 100);
+                        keep(&mut best, scale(-1.0, &u1), -q1);
+                    }
+                    // The value of the certified region exactly: Newton on the KKT system of
+                    // the near-active contacts (the search leaves `gap` in the value).
+                    if (opts.cone == Cone::Exact || !converged) && gap > 1e-15 * upper.abs() {
                         let delta = (3.0 * (gap * upper.abs()).sqrt())
                             .clamp(1e-9 * upper.abs(), upper.abs());
-                        let (n2, h2) = active_set_newton(&set, nu_b, delta);
-                        if h2 < r_hi {
-                            (nu_b, r_hi) = (n2, h2);
-                        }
+                        let (n2, h2) = active_set_newton(&set, best.0, delta);
+                        keep(&mut best, n2, h2);
                     }
                     if !converged {
-                        // Tighten the attained value locally: ascent, active-set Newton, ascent.
-                        let delta = (upper - lower).max(1e-9 * upper.abs());
-                        let (u1, q1) = polish(&set, scale(-1.0, &nu), 100);
-                        if -q1 < r_hi {
-                            (nu_b, r_hi) = (scale(-1.0, &u1), -q1);
-                        }
-                        let (n2, h2) = active_set_newton(&set, nu_b, delta);
-                        if h2 < r_hi {
-                            (nu_b, r_hi) = (n2, h2);
-                        }
-                        let (u3, q3) = polish(&set, scale(-1.0, &nu_b), 50);
-                        if -q3 < r_hi {
-                            (nu_b, r_hi) = (scale(-1.0, &u3), -q3);
-                        }
+                        let (u3, q3) = polish(&set, scale(-1.0, &best.0), 50);
+                        keep(&mut best, scale(-1.0, &u3), -q3);
                     }
+                    let (nu_b, r_hi) = best;
                     let d = -r_hi;
                     Distance {
                         d,
