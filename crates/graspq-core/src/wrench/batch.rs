@@ -1,9 +1,8 @@
 //! Batch evaluation of ZQ eqs. 36–37 over many grasps with the same contact count, on rayon.
 //!
 //! Arrays are flat and row-major (`(B, m, dim)` points and normals), as numpy hands them over.
-//! `threads = Some(n)` runs on a rayon pool of `n` threads kept for the process (the global pool is
-//! untouched);
-//! `None` uses rayon's global pool (all cores).
+//! `threads = Some(n)` runs on a rayon pool of `n` threads kept for the process (the global
+//! pool is untouched); `None` uses rayon's global pool (all cores).
 use super::aggregate::Criterion;
 use super::contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact};
 use super::distance::DistanceOptions;
@@ -234,7 +233,7 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
                 value: 0.0,
             });
         }
-        Some(t) => match local_pool(t) {
+        Some(t) => match shared_pool(t) {
             Some(pool) => pool.install(run)?,
             None => run()?,
         },
@@ -255,7 +254,7 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
 /// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
 /// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
 /// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
-fn local_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
+fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
     static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
     let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
