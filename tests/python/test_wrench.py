@@ -159,9 +159,9 @@ def zq_example1() -> gq.Grasp:
     return cuboid(40.0, 40.0)
 
 
-# The core polishes the exact-cone value after a loose search, so `d` should not depend on
-# `tol`; ZQ Example 1's d(0, W_c^1) at tol = 1e-3 is a known miss of the polish (off by
-# ~3e-4 relative, inside the certificate): strict, so the mark must go when the core fixes it.
+# The core polishes the exact-cone value after a loose search, so `d` does not depend on
+# `tol` (ZQ Example 1's d(0, W_c^1) at tol = 1e-3 once missed by ~3e-4; that case led to the
+# polish's Levenberg-Marquardt fallback).
 @pytest.mark.parametrize(
     "make, crit",
     [
