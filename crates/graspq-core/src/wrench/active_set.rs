@@ -14,8 +14,10 @@
 //! `ν` is normal to the affine hull of `W_i`, the apex of its polar cone, where the support
 //! point is undetermined — with the whole of `W_i` (*flat*: `h_i(u) = aᵢᵀu` and `dᵀu = 0` for
 //! its tangential columns `d`, with free multipliers). Newton's method uses the exact residual
-//! and the Jacobian `[[I − Σ λ ∇²g, −∇g], [∇gᵀ, 0]]`, the Hessians `∇²h_i = ∂x_i/∂u` by forward
-//! differences of the closed-form support points; it converges quadratically on the curved
+//! and the Jacobian `[[I − Σ λ ∇²g, −∇g], [∇gᵀ, 0]]`, the Hessians `∇²h_i = ∂x_i/∂u` in closed
+//! form ([`support_hessian`]; forward differences of the support points where `h_i` is not twice
+//! differentiable); active sets that several first guesses lead to are solved once (a memo of
+//! converged systems). It converges quadratically on the curved
 //! parts of `W`, where a polytope needs very many points (Levenberg–Marquardt steps take over
 //! when Newton's do not descend, from a loose start). Between Newton solves the active set
 //! changes by the signs of the multipliers (and, for flat terms, whether the combination lies in
@@ -29,7 +31,7 @@
 use super::aggregate::{Criterion, WrenchSet};
 use super::contact::ContactModel;
 use super::linalg::{dot, norm, scale};
-use super::support::contact_support;
+use super::support::{contact_support, support_hessian};
 use nalgebra::{DMatrix, DVector};
 
 /// Rows beyond `D` allowed in the KKT system (dependent rows of flat contacts, see [`newton`]).
@@ -176,7 +178,8 @@ fn kkt<const D: usize>(
             jac[(D + k, r)] = g[r];
         }
     }
-    // −Σ λ ∇²h over the point terms (flat rows are linear), by forward differences.
+    // −Σ λ ∇²h over the point terms (flat rows are linear): closed form, or forward
+    // differences where `h_i` is not twice differentiable at `u`.
     let step = 1e-7 * ul;
     let mut row = 0;
     for c in cons {
@@ -187,6 +190,14 @@ fn kkt<const D: usize>(
         }
         for t in c.terms.iter().filter(|t| !t.flat) {
             let col = &set.cols[t.contact];
+            if let Some(hess) = support_hessian(col, u, set.cone) {
+                for r in 0..D {
+                    for k in 0..D {
+                        jac[(r, k)] -= lam * hess[r][k] / ul;
+                    }
+                }
+                continue;
+            }
             let (_, x) = contact_support(col, u, set.cone);
             for k in 0..D {
                 let mut w = *u;
@@ -254,8 +265,11 @@ fn newton<const D: usize>(
             let Some(delta) = candidate(k) else {
                 continue;
             };
+            // Newton and least-squares steps backtrack; a damped step is short already, and
+            // one that does not descend at once rarely does when halved (it would only spend
+            // residual evaluations on a wrong active set).
             let mut t = 1.0;
-            for _ in 0..12 {
+            for _ in 0..if k < 2 { 12 } else { 2 } {
                 let mut uc = u;
                 for r in 0..D {
                     uc[r] += t * delta[r];
@@ -405,6 +419,9 @@ fn update<const D: usize>(
     room.then(|| cons.push(Con::point(cand, rhs)))
 }
 
+/// Active sets solved to a KKT point of their own system, with the solution `(u, z)`.
+type Memo<const D: usize> = Vec<(Vec<Con>, [f64; D], Vec<f64>)>;
+
 /// One active-set run from the unit `nu0` (value `h0`); the best attained `(ν, h_W(ν))` and
 /// whether the run ended at a KKT point.
 fn run<const D: usize>(
@@ -412,6 +429,7 @@ fn run<const D: usize>(
     nu0: [f64; D],
     h0: f64,
     mut cons: Vec<Con>,
+    memo: &mut Memo<D>,
 ) -> ([f64; D], f64, bool) {
     let mut best = (nu0, h0);
     let mut u = scale(1.0 / h0, &nu0);
@@ -420,7 +438,17 @@ fn run<const D: usize>(
         if cons.is_empty() || rows(set, &cons) > MAX_ROWS + D {
             break;
         }
-        let (u1, z1, converged) = newton(set, &cons, u, z.clone());
+        // The runs of different first active sets often meet on the same one: solve it once.
+        let (u1, z1, converged) = match memo.iter().find(|m| m.0 == cons) {
+            Some(m) => (m.1, m.2.clone(), true),
+            None => {
+                let (u1, z1, converged) = newton(set, &cons, u, z.clone());
+                if converged {
+                    memo.push((cons.clone(), u1, z1.clone()));
+                }
+                (u1, z1, converged)
+            }
+        };
         let nu = scale(1.0 / norm(&u1), &u1);
         if !nu.iter().all(|v| v.is_finite()) {
             break;
@@ -555,8 +583,9 @@ pub fn active_set_newton<const D: usize>(
         tries.extend(flat_variants(set, &nu0, base));
     }
     let mut best = best;
+    let mut memo = Memo::new();
     for cons in tries {
-        let (nu, hv, kkt_point) = run(set, nu0, h0, cons);
+        let (nu, hv, kkt_point) = run(set, nu0, h0, cons, &mut memo);
         if hv < best.1 {
             best = (nu, hv);
         }

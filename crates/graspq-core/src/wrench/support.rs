@@ -141,6 +141,93 @@ fn linearised<const D: usize>(
     out
 }
 
+/// The derivative `∂x*/∂ν` of the support point of [`contact_support`] (the Hessian of
+/// `h_i`, ZQ eqs. 46–47 differentiated once more), in closed form for the exact cones; `ν`
+/// need not be unit (`x*` is homogeneous of degree 0, so this is the derivative at `ν` itself).
+///
+/// * FPC, planar PCwF, a soft finger at its spin tip, linearised cones: `0` (piecewise constant);
+/// * PCwF on the rim: `(μ/τ) w wᵀ`, `τ = ‖(bᵀν, cᵀν)‖`, `w = (−cᵀν b + bᵀν c)/τ`;
+/// * SFCe: `N (Q/e − Q y yᵀ Q/e³) Nᵀ`, `N = [b c s]`, `Q = diag(μ², μ², μ_s²)`, `y = Nᵀν`,
+///   `e = √(yᵀQy)`.
+///
+/// `None` where `h_i` is not twice differentiable (`τ = 0`, `e = 0`, a rim/tip tie).
+pub fn support_hessian<const D: usize>(
+    c: &ContactColumns<D>,
+    nu: &[f64; D],
+    cone: Cone,
+) -> Option<[[f64; D]; D]> {
+    let zero = [[0.0; D]; D];
+    let model = c.model;
+    if model == ContactModel::Fpc || D == 3 && !model.is_soft() {
+        return Some(zero);
+    }
+    if let Cone::Linearised { .. } = cone {
+        return Some(zero);
+    }
+    let mu = model.mu();
+    let d2 = dot(&c.b, nu);
+    let d3 = if D == 3 { 0.0 } else { dot(&c.c, nu) };
+    let tau = (d2 * d2 + d3 * d3).sqrt();
+    let rim = |h: &mut [[f64; D]; D]| -> Option<()> {
+        if tau.is_nan() || tau <= 0.0 {
+            return None;
+        }
+        let mut w = [0.0; D];
+        for r in 0..D {
+            w[r] = (-d3 * c.b[r] + d2 * c.c[r]) / tau;
+        }
+        let k = mu / tau;
+        for r in 0..D {
+            for q in 0..D {
+                h[r][q] = k * w[r] * w[q];
+            }
+        }
+        Some(())
+    };
+    let mut h = zero;
+    match model {
+        ContactModel::Fpc => {}
+        ContactModel::Pcwf { .. } => rim(&mut h)?,
+        ContactModel::Sfcl { mu_s, .. } => {
+            let spin = mu_s * dot(&c.s, nu).abs();
+            let rimv = mu * tau;
+            if rimv == spin {
+                return None;
+            }
+            if rimv > spin {
+                rim(&mut h)?;
+            }
+        }
+        ContactModel::Sfce { mu_s, .. } => {
+            let d4 = dot(&c.s, nu);
+            let q = [mu * mu, mu * mu, mu_s * mu_s];
+            let y = [d2, d3, d4];
+            let e = (q[0] * d2 * d2 + q[1] * d3 * d3 + q[2] * d4 * d4).sqrt();
+            if e.is_nan() || e <= 0.0 {
+                return None;
+            }
+            let cols = [&c.b, &c.c, &c.s];
+            // N Q/e Nᵀ − (N Q y)(N Q y)ᵀ/e³
+            let mut nqy = [0.0; D];
+            for j in 0..3 {
+                for r in 0..D {
+                    nqy[r] += cols[j][r] * q[j] * y[j];
+                }
+            }
+            for r in 0..D {
+                for s2 in 0..D {
+                    let mut v = 0.0;
+                    for j in 0..3 {
+                        v += cols[j][r] * q[j] * cols[j][s2];
+                    }
+                    h[r][s2] = v / e - nqy[r] * nqy[s2] / (e * e * e);
+                }
+            }
+        }
+    }
+    Some(h)
+}
+
 /// ZQ's `q_{W_i}(u)` (eqs. 42–45, or 48 linearised) and its gradient (eqs. 46–47: the minimising
 /// wrench).
 #[inline]
@@ -176,5 +263,106 @@ pub fn linearised_generators<const D: usize>(c: &ContactColumns<D>, edges: usize
             }
             v
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `∂x*/∂ν` by central differences of the closed-form support points.
+    fn numeric<const D: usize>(c: &ContactColumns<D>, nu: &[f64; D]) -> [[f64; D]; D] {
+        let mut h = [[0.0; D]; D];
+        let step = 1e-6;
+        for k in 0..D {
+            let (mut p, mut m) = (*nu, *nu);
+            p[k] += step;
+            m[k] -= step;
+            let (xp, xm) = (
+                contact_support(c, &p, Cone::Exact).1,
+                contact_support(c, &m, Cone::Exact).1,
+            );
+            for r in 0..D {
+                h[r][k] = (xp[r] - xm[r]) / (2.0 * step);
+            }
+        }
+        h
+    }
+
+    fn columns<const D: usize>(model: ContactModel, seed: u64) -> ContactColumns<D> {
+        // a deterministic pseudo-random column set (no geometry needed for the identity)
+        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut v = || std::array::from_fn(|_| next());
+        ContactColumns {
+            a: v(),
+            b: v(),
+            c: if D == 3 { [0.0; D] } else { v() },
+            s: v(),
+            model,
+        }
+    }
+
+    #[test]
+    fn support_hessian_matches_differences_of_the_support_points() {
+        let models = [
+            ContactModel::Fpc,
+            ContactModel::Pcwf { mu: 0.5 },
+            ContactModel::Sfcl { mu: 0.4, mu_s: 0.3 },
+            ContactModel::Sfce { mu: 0.6, mu_s: 0.2 },
+        ];
+        let mut checked = 0;
+        for (i, &model) in models.iter().enumerate() {
+            for seed in 0..20u64 {
+                let c6: ContactColumns<6> = columns(model, seed * 7 + i as u64);
+                let nu6: [f64; 6] = columns::<6>(model, seed + 1000).a;
+                let c3: ContactColumns<3> = columns(model, seed * 5 + i as u64);
+                let nu3: [f64; 3] = columns::<3>(model, seed + 2000).a;
+                if let Some(h) = support_hessian(&c6, &nu6, Cone::Exact) {
+                    let n = numeric(&c6, &nu6);
+                    for r in 0..6 {
+                        for k in 0..6 {
+                            assert!(
+                                (h[r][k] - n[r][k]).abs() < 1e-5 * (1.0 + n[r][k].abs()),
+                                "{model:?} seed {seed}: H[{r}][{k}] = {} vs {}",
+                                h[r][k],
+                                n[r][k]
+                            );
+                        }
+                    }
+                    checked += 1;
+                }
+                if let Some(h) = support_hessian(&c3, &nu3, Cone::Exact) {
+                    let n = numeric(&c3, &nu3);
+                    for r in 0..3 {
+                        for k in 0..3 {
+                            assert!((h[r][k] - n[r][k]).abs() < 1e-5 * (1.0 + n[r][k].abs()));
+                        }
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        // every model and both dimensions are differentiable at generic directions
+        assert_eq!(checked, 160);
+        // the rim of a friction disc has curvature, a frictionless contact none
+        let c: ContactColumns<6> = columns(ContactModel::Pcwf { mu: 0.5 }, 3);
+        let h = support_hessian(&c, &[1.0, 0.2, -0.3, 0.4, 0.1, 0.5], Cone::Exact).unwrap();
+        assert!(h.iter().flatten().any(|v| v.abs() > 1e-3));
+        let lin = Cone::Linearised { edges: 8 };
+        assert_eq!(support_hessian(&c, &[1.0; 6], lin), Some([[0.0; 6]; 6]));
+        // at the apex of the polar cone (ν normal to the disc) there is no Hessian
+        let mut apex: ContactColumns<6> = columns(ContactModel::Pcwf { mu: 0.5 }, 4);
+        apex.b = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        apex.c = [0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        assert_eq!(
+            support_hessian(&apex, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0], Cone::Exact),
+            None
+        );
     }
 }
