@@ -235,9 +235,12 @@ impl<const D: usize> Hull<D> {
         p: &[f64; D],
     ) -> Option<([f64; D], f64, f64)> {
         let (ff, fg) = (&self.facets[f as usize], &self.facets[g as usize]);
-        let lf = dot(&ff.normal, p) - ff.beta;
-        let lg = dot(&fg.normal, p) - fg.beta;
-        if lg < 0.0 && lf >= 0.0 {
+        // Heights within rounding of a plane (`p` on a flat face of `W` that many facets share,
+        // see the coplanarity rule of the caller) count as zero: the pencil then gives that
+        // plane itself, and the drift check below still guards the result.
+        let lf = (dot(&ff.normal, p) - ff.beta).max(0.0);
+        let lg = (dot(&fg.normal, p) - fg.beta).min(0.0);
+        if lf - lg > 0.0 {
             let mut n = [0.0; D];
             for k in 0..D {
                 n[k] = lf * fg.normal[k] - lg * ff.normal[k];
