@@ -76,6 +76,12 @@ pub(crate) struct Hull<const D: usize> {
     free: Vec<u32>,
     ids: Vec<u32>,
     table: Vec<(u128, u32, u8)>,
+    /// New facets with an offset at or above this are not queued: the caller's bound is
+    /// already met over their part of the sphere (see [`Hull::frozen_min`]).
+    pub freeze: f64,
+    /// The smallest offset of a facet that was not queued (`+∞` if none): together with the
+    /// queue's minimum a lower bound of the polytope's inradius.
+    pub frozen_min: f64,
 }
 
 impl<const D: usize> Hull<D> {
@@ -146,6 +152,8 @@ impl<const D: usize> Hull<D> {
             free: Vec::new(),
             ids: Vec::new(),
             table: Vec::new(),
+            freeze: f64::INFINITY,
+            frozen_min: f64::INFINITY,
         };
         for k in 0..=D {
             let mut v = [0u32; D];
@@ -417,7 +425,11 @@ impl<const D: usize> Hull<D> {
                             break;
                         }
                     }
-                    self.heap.push(Key(f.offset, ids[k]));
+                    if f.offset < self.freeze {
+                        self.heap.push(Key(f.offset, ids[k]));
+                    } else {
+                        self.frozen_min = self.frozen_min.min(f.offset);
+                    }
                     self.facets[ids[k] as usize] = f;
                 }
                 self.free.extend_from_slice(&visible);

@@ -167,11 +167,14 @@ pub fn inscribed_radius<const D: usize>(
     let mut it = 0;
     loop {
         let Some(f) = hull.min_facet() else {
+            // Every live facet is frozen (offset at or above the target when it was made).
+            let lower = best_lower.max(hull.frozen_min.min(floor)).min(upper);
+            let gap = upper - lower;
             return Inscribed::Radius {
-                lower: best_lower.min(upper),
+                lower,
                 upper,
                 nu: best_nu,
-                converged: false,
+                converged: gap <= tol * upper.abs() || gap <= eps,
                 iterations: it,
             };
         };
@@ -179,13 +182,18 @@ pub fn inscribed_radius<const D: usize>(
             let fa = &hull.facets[f as usize];
             (fa.query, fa.offset)
         };
-        // Each step's bound is valid and the polytope only grows, so the best one so far holds.
-        best_lower = best_lower.max(offset.min(floor));
+        // Each step's bound is valid and the polytope only grows, so the best one so far holds
+        // (the polytope's inradius is at least the smaller of the queue's minimum and the
+        // smallest frozen offset).
+        best_lower = best_lower.max(offset.min(hull.frozen_min).min(floor));
         let lower = best_lower;
         let (h, x) = set.support(&normal);
         if h < upper {
             upper = h;
             best_nu = normal;
+            // Facets made from now on at or above the target offset need no refinement: the
+            // upper bound only falls, so the target only falls with it.
+            hull.freeze = upper - tol * upper.abs();
         }
         if upper < 0.0 {
             return Inscribed::Separated {
