@@ -75,7 +75,9 @@ pub(crate) struct Hull<const D: usize> {
     /// the live boundary; heap keys of reused slots are recognised by their offset).
     free: Vec<u32>,
     ids: Vec<u32>,
-    table: Vec<(u128, u32, u8)>,
+    /// Sub-ridge table `(key, new facet, sub-ridge, round)`: a slot is empty unless it was
+    /// written in the current insertion's round, so the table is never cleared.
+    table: Vec<(u128, u32, u8, u32)>,
     /// New facets with an offset at or above this are not queued: the caller's bound is
     /// already met over their part of the sphere (see [`Hull::frozen_min`]).
     pub freeze: f64,
@@ -382,18 +384,19 @@ impl<const D: usize> Hull<D> {
                 ids.push(id);
             }
             // each sub-ridge is shared by exactly two new facets: pair them in an
-            // open-addressing table (no sort; u128::MAX never is a key)
+            // open-addressing table (no sort, no clearing: slots of older rounds are empty)
             let cap = (2 * keys.len()).next_power_of_two().max(16);
             let mut table = std::mem::take(&mut self.table);
-            table.clear();
-            table.resize(cap, (u128::MAX, 0, 0));
+            if table.len() < cap {
+                table.resize(cap, (0, 0, 0, 0)); // round 0 is never current
+            }
             for &(key, k, b) in &keys {
                 let h = (key as u64 ^ (key >> 64) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
                 let mut slot = (h >> 32) as usize & (cap - 1);
                 loop {
                     let e = table[slot];
-                    if e.0 == u128::MAX {
-                        table[slot] = (key, k, b);
+                    if e.3 != round {
+                        table[slot] = (key, k, b, round);
                         break;
                     }
                     // (a sub-ridge on four new facets — a horizon pinched at a coplanar
