@@ -14,6 +14,8 @@
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
 use super::linalg::{dot, norm, solve, sub};
 use super::nearest_point::{Nearest, PointHull, nearest_point};
+use std::any::Any;
+use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -51,6 +53,85 @@ impl Ord for Key {
     fn cmp(&self, o: &Self) -> Ordering {
         // min-heap on the offset
         o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+/// The growable buffers of a hull, kept per thread between hulls: a distance call builds one
+/// hull and a batch thousands, and growing these vectors anew each time (reallocation copies)
+/// was ~9% of the instructions. The round counter carries on with them, since the sub-ridge
+/// table and the visit stamps are valid only for the current round.
+struct Buffers<const D: usize> {
+    facets: Vec<Facet<D>>,
+    heap: Vec<Key>,
+    stamp: Vec<u32>,
+    vis: Vec<bool>,
+    new: Vec<Facet<D>>,
+    keys: Vec<(u128, u32, u8)>,
+    table: Vec<(u128, u32, u8, u32)>,
+    round: u32,
+}
+
+impl<const D: usize> Buffers<D> {
+    fn empty() -> Self {
+        Buffers {
+            facets: Vec::new(),
+            heap: Vec::new(),
+            stamp: Vec::new(),
+            vis: Vec::new(),
+            new: Vec::new(),
+            keys: Vec::new(),
+            table: Vec::new(),
+            round: 0,
+        }
+    }
+
+    /// A spare set of this thread's, or new ones.
+    fn take() -> Self {
+        SPARE
+            .try_with(|s| {
+                let mut s = s.try_borrow_mut().ok()?;
+                let pos = s.iter().position(|b| b.is::<Buffers<D>>())?;
+                s.swap_remove(pos).downcast::<Buffers<D>>().ok().map(|b| *b)
+            })
+            .ok()
+            .flatten()
+            .unwrap_or_else(Buffers::empty)
+    }
+}
+
+/// Facet capacity above which a hull's buffers are freed rather than kept (~6 MB for `D = 6`).
+const SPARE_FACETS: usize = 1 << 15;
+
+thread_local! {
+    static SPARE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
+}
+
+impl<const D: usize> Drop for Hull<D> {
+    fn drop(&mut self) {
+        if self.facets.capacity() > SPARE_FACETS {
+            return;
+        }
+        let mut b = Buffers {
+            facets: std::mem::take(&mut self.facets),
+            heap: std::mem::take(&mut self.heap).into_vec(),
+            stamp: std::mem::take(&mut self.stamp),
+            vis: std::mem::take(&mut self.vis),
+            new: std::mem::take(&mut self.new),
+            keys: std::mem::take(&mut self.keys),
+            table: std::mem::take(&mut self.table),
+            round: self.round,
+        };
+        b.facets.clear();
+        b.heap.clear();
+        b.stamp.clear();
+        b.vis.clear();
+        let _ = SPARE.try_with(|s| {
+            if let Ok(mut s) = s.try_borrow_mut() {
+                if s.len() < 4 {
+                    s.push(Box::new(b));
+                }
+            }
+        });
     }
 }
 
@@ -137,23 +218,24 @@ impl<const D: usize> Hull<D> {
             }
             scale = scale.max(norm(p));
         }
+        let b = Buffers::<D>::take();
         let mut h = Hull {
             pts,
-            facets: Vec::new(),
-            heap: BinaryHeap::new(),
+            facets: b.facets,
+            heap: BinaryHeap::from(b.heap),
             c,
             scale: scale.max(f64::MIN_POSITIVE),
-            stamp: Vec::new(),
-            vis: Vec::new(),
-            round: 0,
+            stamp: b.stamp,
+            vis: b.vis,
+            round: b.round,
             stack: Vec::new(),
             visible: Vec::new(),
             horizon: Vec::new(),
-            new: Vec::new(),
-            keys: Vec::new(),
+            new: b.new,
+            keys: b.keys,
             free: Vec::new(),
             ids: Vec::new(),
-            table: Vec::new(),
+            table: b.table,
             freeze: f64::INFINITY,
             frozen_min: f64::INFINITY,
         };
@@ -280,7 +362,13 @@ impl<const D: usize> Hull<D> {
     /// inradius bound (see [`Hull::new_plane`]). `false` (and no change) when
     /// a new facet would be numerically degenerate or the horizon is inconsistent.
     pub fn insert(&mut self, p: [f64; D], seed: u32, eps: f64, lower: f64) -> bool {
-        self.round += 1;
+        self.round = self.round.wrapping_add(1);
+        if self.round == 0 {
+            // the rounds carry on between hulls (see `Buffers`): after 2³² of them, start over
+            self.table.iter_mut().for_each(|e| e.3 = 0);
+            self.stamp.iter_mut().for_each(|t| *t = 0);
+            self.round = 1;
+        }
         let round = self.round;
         let pid = self.pts.len() as u32;
         let mut stack = std::mem::take(&mut self.stack);
