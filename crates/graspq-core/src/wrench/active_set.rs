@@ -242,20 +242,25 @@ fn newton<const D: usize>(
         // at two points exert no moment about the line through them, so the Jacobian may be
         // rank deficient); then Levenberg–Marquardt steps of growing damping, which still
         // descend on ‖F‖ from starts outside Newton's basin.
-        let jtj = jac.transpose() * &jac;
-        let jtf = jac.transpose() * &f;
-        let scale_j = jtj.diagonal().amax().max(f64::MIN_POSITIVE);
+        // (the normal equations only when a damped step is needed)
+        let normal_eq = std::cell::OnceCell::new();
         let candidate = |k: usize| -> Option<DVector<f64>> {
             let d = match k {
                 0 => jac.clone().lu().solve(&(-&f))?,
                 1 => jac.clone().svd(true, true).solve(&(-&f), 1e-13).ok()?,
                 _ => {
+                    let (jtj, jtf, scale_j) = normal_eq.get_or_init(|| {
+                        let jtj = jac.transpose() * &jac;
+                        let jtf = jac.transpose() * &f;
+                        let scale_j = jtj.diagonal().amax().max(f64::MIN_POSITIVE);
+                        (jtj, jtf, scale_j)
+                    });
                     let damp = scale_j * 10f64.powi(2 * (k as i32) - 12);
                     let mut m = jtj.clone();
                     for i in 0..m.nrows() {
                         m[(i, i)] += damp;
                     }
-                    m.cholesky()?.solve(&(-&jtf))
+                    m.cholesky()?.solve(&(-jtf))
                 }
             };
             d.iter().all(|v| v.is_finite()).then_some(d)
@@ -523,8 +528,17 @@ fn flat_variants<const D: usize>(
             tries.push(c);
         }
     }
+    // A contact whose support point is clearly undetermined at `ν` (its tangential part
+    // vanishes to the width of a loose certificate) lies flat: try that first, since its
+    // point term's curvature `μ/τ` would only stall Newton.
+    if order.first().is_some_and(|o| o.0 < FLAT_FIRST) && tries.len() > 1 {
+        tries.swap(0, 1);
+    }
     tries
 }
+
+/// Relative tangential part below which a contact's flat active set is tried first.
+const FLAT_FIRST: f64 = 1e-3;
 
 /// Active-set Newton from `nu0`, the contacts within `delta` of touching forming the first
 /// active set; returns `(ν, h_W(ν))`, the best attained value seen (never worse than at `nu0`).
