@@ -240,14 +240,14 @@ fn newton<const D: usize>(
         };
         // LU first; least squares when it fails (two flat contacts' rows are dependent: forces
         // at two points exert no moment about the line through them, so the Jacobian may be
-        // rank deficient); then Levenberg–Marquardt steps of growing damping, which still
-        // descend on ‖F‖ from starts outside Newton's basin.
-        // (the normal equations only when a damped step is needed)
+        // rank deficient), by the normal equations with a 1e-12 ridge, which an SVD matched on
+        // every probe grasp at a fraction of its cost (it was 14% of a hammer search); then
+        // Levenberg–Marquardt steps of growing damping, which still descend on ‖F‖ from starts
+        // outside Newton's basin. The normal equations are formed only when LU fails.
         let normal_eq = std::cell::OnceCell::new();
         let candidate = |k: usize| -> Option<DVector<f64>> {
             let d = match k {
                 0 => jac.clone().lu().solve(&(-&f))?,
-                1 => jac.clone().svd(true, true).solve(&(-&f), 1e-13).ok()?,
                 _ => {
                     let (jtj, jtf, scale_j) = normal_eq.get_or_init(|| {
                         let jtj = jac.transpose() * &jac;
@@ -255,7 +255,9 @@ fn newton<const D: usize>(
                         let scale_j = jtj.diagonal().amax().max(f64::MIN_POSITIVE);
                         (jtj, jtf, scale_j)
                     });
-                    let damp = scale_j * 10f64.powi(2 * (k as i32) - 12);
+                    // k = 1: least squares with a ridge of 1e-12 (the near-minimum-norm step of
+                    // a rank-deficient system, a fraction of an SVD's cost); k ≥ 2: damped
+                    let damp = scale_j * 10f64.powi(2 * (k as i32) - 14);
                     let mut m = jtj.clone();
                     for i in 0..m.nrows() {
                         m[(i, i)] += damp;
