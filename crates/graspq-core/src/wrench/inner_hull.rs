@@ -68,6 +68,11 @@ struct Buffers<const D: usize> {
     new: Vec<Facet<D>>,
     keys: Vec<(u128, u32, u8)>,
     table: Vec<(u128, u32, u8, u32)>,
+    stack: Vec<u32>,
+    visible: Vec<u32>,
+    horizon: Vec<(u32, usize, u32)>,
+    free: Vec<u32>,
+    ids: Vec<u32>,
     round: u32,
 }
 
@@ -81,6 +86,11 @@ impl<const D: usize> Buffers<D> {
             new: Vec::new(),
             keys: Vec::new(),
             table: Vec::new(),
+            stack: Vec::new(),
+            visible: Vec::new(),
+            horizon: Vec::new(),
+            free: Vec::new(),
+            ids: Vec::new(),
             round: 0,
         }
     }
@@ -119,8 +129,14 @@ impl<const D: usize> Drop for Hull<D> {
             new: std::mem::take(&mut self.new),
             keys: std::mem::take(&mut self.keys),
             table: std::mem::take(&mut self.table),
+            stack: std::mem::take(&mut self.stack),
+            visible: std::mem::take(&mut self.visible),
+            horizon: std::mem::take(&mut self.horizon),
+            free: std::mem::take(&mut self.free),
+            ids: std::mem::take(&mut self.ids),
             round: self.round,
         };
+        b.free.clear();
         b.facets.clear();
         b.heap.clear();
         b.stamp.clear();
@@ -228,13 +244,13 @@ impl<const D: usize> Hull<D> {
             stamp: b.stamp,
             vis: b.vis,
             round: b.round,
-            stack: Vec::new(),
-            visible: Vec::new(),
-            horizon: Vec::new(),
+            stack: b.stack,
+            visible: b.visible,
+            horizon: b.horizon,
             new: b.new,
             keys: b.keys,
-            free: Vec::new(),
-            ids: Vec::new(),
+            free: b.free,
+            ids: b.ids,
             table: b.table,
             freeze: f64::INFINITY,
             frozen_min: f64::INFINITY,
