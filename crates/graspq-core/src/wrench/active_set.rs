@@ -268,10 +268,16 @@ fn newton<const D: usize>(
             d.iter().all(|v| v.is_finite()).then_some(d)
         };
         let mut moved = false;
+        let mut lu_solved = false;
         for k in 0..8 {
+            // the least-squares step equals the LU step when LU succeeds: skip it then
+            if k == 1 && lu_solved {
+                continue;
+            }
             let Some(delta) = candidate(k) else {
                 continue;
             };
+            lu_solved |= k == 0;
             // Newton and least-squares steps backtrack; a damped step is short already, and
             // one that does not descend at once rarely does when halved (it would only spend
             // residual evaluations on a wrong active set).
