@@ -109,8 +109,8 @@ impl<const D: usize> Buffers<D> {
     }
 }
 
-/// Facet capacity above which a hull's buffers are freed rather than kept (~6 MB for `D = 6`).
-const SPARE_FACETS: usize = 1 << 15;
+/// Facet capacity above which a hull's buffers are freed rather than kept (~3 MB for `D = 6`).
+const SPARE_FACETS: usize = 1 << 14;
 
 thread_local! {
     static SPARE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
@@ -143,7 +143,7 @@ impl<const D: usize> Drop for Hull<D> {
         b.vis.clear();
         let _ = SPARE.try_with(|s| {
             if let Ok(mut s) = s.try_borrow_mut() {
-                if s.len() < 4 {
+                if s.len() < 2 {
                     s.push(Box::new(b));
                 }
             }
