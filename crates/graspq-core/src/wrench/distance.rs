@@ -43,7 +43,8 @@ pub struct DistanceOptions {
     /// are not force closure are always solved to the default width (a cheap convex problem);
     /// linearised cones get no polish, their `d` is within `tol`.
     pub tol: f64,
-    /// Iteration limit of each phase (support points added).
+    /// Iteration limit of each phase (support points added). The default, 1000, lets nearly
+    /// every grasp certify: at 300 a quarter of 16-contact `W_c^M` grasps stopped at the limit.
     pub max_iter: usize,
 }
 
@@ -52,7 +53,7 @@ impl Default for DistanceOptions {
         DistanceOptions {
             cone: Cone::Exact,
             tol: 1e-10,
-            max_iter: 300,
+            max_iter: 1000,
         }
     }
 }
