@@ -557,3 +557,7 @@ impl<const D: usize> Hull<D> {
         ok
     }
 }
+
+#[cfg(test)]
+#[path = "inner_hull_tests.rs"]
+mod tests;
