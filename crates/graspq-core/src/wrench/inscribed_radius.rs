@@ -214,10 +214,10 @@ pub fn inscribed_radius<const D: usize>(
             };
         }
         // Near-coplanar facets count as hidden; if that makes the horizon inconsistent, retry
-        // with them counted as visible. Hidden first matters: a flat face of `W` (all contacts
-        // but a few touching at single points) holds many support points on one hyperplane,
-        // and counting its facets visible would rebuild the whole face at every insertion —
-        // hundreds of facets late in a search; 2.6× the time on 4-contact `W_c^1`.
+        // with them counted as visible. Hidden first matters: a flat face of `W` (the simplex
+        // of the touching contacts' support points) holds many support points on one
+        // hyperplane, and counting its facets visible would rebuild the whole face at every
+        // insertion — hundreds of facets late in a search; 2.6× the time on 4-contact `W_c^1`.
         let mut inserted = hull.insert(x, f, -eps, lower) || hull.insert(x, f, eps, lower);
         // A degenerate update (many support points on one hyperplane, e.g. symmetric grasps):
         // retry with support points in slightly tilted directions — still points of W.
