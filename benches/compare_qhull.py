@@ -11,8 +11,10 @@ sin t_j t), wrench (f, (r - o) x f / L) with o = 0, L = 1), and computes
   with the default certificate (tol 1e-10) and with a loose one (`--tol`, default 1e-3; the
   value is the same up to ~1e-9 in nearly every grasp, only the certificate is wider).
 
-It checks that the two epsilons agree (1e-9 relative for force-closure grasps) and prints the
-time per grasp and the speed ratio measured in this one run. scipy is a benchmark-only
+It checks that the two epsilons agree (1e-9 relative for force-closure grasps) and prints, for
+this one run, the mean time per grasp of a whole batch with the ratio of those means, then the
+median time per grasp with each grasp timed alone (graspq as a batch of one: the ~µs Python
+call is included) with the ratio of the medians. scipy is a benchmark-only
 dependency: `pip install scipy` next to the graspq wheel.
 
     python benches/compare_qhull.py [--count 50] [--seed 1] [--tol 1e-3]
@@ -51,6 +53,16 @@ def qhull_epsilon(p, n, t, mu, edges):
     return float(off.min()) if off.min() > 0 else 0.0
 
 
+def median_time(fn, count):
+    """Median over k of the time of fn(k), seconds."""
+    ts = []
+    for k in range(count):
+        t0 = time.perf_counter()
+        fn(k)
+        ts.append(time.perf_counter() - t0)
+    return float(np.median(ts))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=50)
@@ -61,6 +73,8 @@ def main():
     rng = np.random.default_rng(args.seed)
     mu = 0.5
     print(f"{args.count} random PCwF grasps per row, mu = {mu}, {args.edges}-edge cones, seed {args.seed}")
+    print("mean per grasp over a batch:")
+    medians = []
     print(f"{'m':>3} {'FC':>6} {'max rel diff':>13} {'qhull ms':>10} {'graspq lin ms':>14} {'ratio':>8} {'graspq exact ms':>16} {'ratio':>8} {'exact tol=' + format(args.tol, 'g') + ' ms':>19} {'ratio':>8}")
     for m in (4, 8, 16):
         p, n, t = grasps(rng, args.count, m)
@@ -83,6 +97,17 @@ def main():
         print(f"{m:>3} {int(fc.sum()):>3}/{args.count:<3} {rel.max():>13.2e} {tq * 1e3:>10.3f} {tg * 1e3:>14.3f} {tq / tg:>8.1f} {te * 1e3:>16.3f} {tq / te:>8.1f} {tl * 1e3:>19.3f} {tq / tl:>8.1f}")
         if rel.max() > 1e-9 or mismatch:
             raise SystemExit(f"epsilon mismatch for m = {m}: max rel diff {rel.max():.3e}, {mismatch} closure disagreements")
+        frame = dict(torque_origin=[0.0, 0.0, 0.0], length_scale=1.0, threads=1)
+        one = lambda k, **kw: gq.distance_batch(p[k : k + 1], n[k : k + 1], mu, tangents=t[k : k + 1], **frame, **kw)
+        mq = median_time(lambda k: qhull_epsilon(p[k], n[k], t[k], mu, args.edges), args.count)
+        mg = median_time(lambda k: one(k, cone_edges=args.edges), args.count)
+        me = median_time(lambda k: one(k), args.count)
+        ml = median_time(lambda k: one(k, tol=args.tol), args.count)
+        medians.append((m, mq, mg, me, ml))
+    print("median per grasp, each grasp timed alone:")
+    print(f"{'m':>3} {'qhull ms':>10} {'graspq lin ms':>14} {'ratio':>8} {'graspq exact ms':>16} {'ratio':>8} {'exact tol=' + format(args.tol, 'g') + ' ms':>19} {'ratio':>8}")
+    for m, mq, mg, me, ml in medians:
+        print(f"{m:>3} {mq * 1e3:>10.3f} {mg * 1e3:>14.3f} {mq / mg:>8.1f} {me * 1e3:>16.3f} {mq / me:>8.1f} {ml * 1e3:>19.3f} {mq / ml:>8.1f}")
 
 
 if __name__ == "__main__":
