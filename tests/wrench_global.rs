@@ -245,3 +245,60 @@ fn planar_random_grasps_beat_dense_sampling() {
         }
     }
 }
+
+#[test]
+fn results_do_not_depend_on_what_the_thread_computed_before() {
+    // The inner polytope's buffers are kept per thread between calls (and shared by sizes of
+    // one dimension): a distance must come out bit for bit the same whether its thread is
+    // fresh, has just solved a spatial grasp, or a planar one.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+    let spatial: Vec<SpatialGrasp> = (0..12).map(|c| random_spatial(c, &mut rng)).collect();
+    let planar: Vec<PlanarGrasp> = (0..6)
+        .map(|_| {
+            let cs = (0..4)
+                .map(|_| {
+                    let p = Vector2::from(random_unit::<2>(&mut rng));
+                    PlanarContact::pcwf(p, -p, 0.4).unwrap()
+                })
+                .collect();
+            PlanarGrasp::new(cs, TorqueFrame::Invariant).unwrap()
+        })
+        .collect();
+    let key6 = |d: &Distance<6>| (d.d.to_bits(), d.bound.to_bits(), d.iterations);
+    let key3 = |d: &Distance<3>| (d.d.to_bits(), d.bound.to_bits(), d.iterations);
+    // each in a fresh thread first
+    let fresh6: Vec<_> = spatial
+        .iter()
+        .map(|g| {
+            let g = g.clone();
+            std::thread::spawn(move || (g.distance(Criterion::W1), g.distance(Criterion::WM)))
+                .join()
+                .unwrap()
+        })
+        .collect();
+    let fresh3: Vec<_> = planar
+        .iter()
+        .map(|g| {
+            let g = g.clone();
+            std::thread::spawn(move || g.distance(Criterion::W1))
+                .join()
+                .unwrap()
+        })
+        .collect();
+    // then interleaved, twice, in this one thread
+    for _ in 0..2 {
+        for (k, g) in spatial.iter().enumerate() {
+            let (w1, wm) = (g.distance(Criterion::W1), g.distance(Criterion::WM));
+            assert_eq!(key6(&w1), key6(&fresh6[k].0), "spatial {k} W1");
+            assert_eq!(key6(&wm), key6(&fresh6[k].1), "spatial {k} WM");
+            let p = &planar[k % planar.len()];
+            assert_eq!(
+                key3(&p.distance(Criterion::W1)),
+                key3(&fresh3[k % planar.len()])
+            );
+        }
+    }
+    // the set has force-closure grasps (the polytope path) in both dimensions
+    assert!(fresh6.iter().filter(|d| d.0.force_closure).count() >= 3);
+    assert!(fresh3.iter().any(|d| d.force_closure));
+}
