@@ -181,6 +181,8 @@ pub(crate) struct Hull<const D: usize> {
     /// The smallest offset of a facet that was not queued (`+∞` if none): together with the
     /// queue's minimum a lower bound of the polytope's inradius.
     pub frozen_min: f64,
+    /// Live facets.
+    pub live: usize,
 }
 
 impl<const D: usize> Hull<D> {
@@ -215,6 +217,7 @@ impl<const D: usize> Hull<D> {
     }
 
     fn push(&mut self, f: Facet<D>) -> u32 {
+        self.live += 1;
         let id = self.facets.len() as u32;
         self.heap.push(Key(f.offset, id));
         self.facets.push(f);
@@ -254,6 +257,7 @@ impl<const D: usize> Hull<D> {
             table: b.table,
             freeze: f64::INFINITY,
             frozen_min: f64::INFINITY,
+            live: 0,
         };
         for k in 0..=D {
             let mut v = [0u32; D];
@@ -540,6 +544,7 @@ impl<const D: usize> Hull<D> {
                     self.facets[ids[k] as usize] = f;
                 }
                 self.free.extend_from_slice(&visible);
+                self.live = self.live + new.len() - visible.len();
             } else {
                 // give the slots back (the placeholders stay dead)
                 self.free.extend(ids.iter().rev());

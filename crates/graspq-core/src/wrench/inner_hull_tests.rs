@@ -28,6 +28,7 @@ fn check<const D: usize>(h: &Hull<D>) -> usize {
             );
         }
     }
+    assert_eq!(h.live, live.len(), "the live count");
     live.len()
 }
 

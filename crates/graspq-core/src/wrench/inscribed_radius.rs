@@ -25,6 +25,9 @@ use super::aggregate::WrenchSet;
 use super::inner_hull::Hull;
 use super::linalg::{dot, norm, scale, sub};
 
+/// Live facets beyond which the search stops with the interval it has (~90 MB of facets).
+const MAX_FACETS: usize = 1 << 19;
+
 /// The outcome of [`inscribed_radius`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum Inscribed<const D: usize> {
@@ -204,7 +207,10 @@ pub fn inscribed_radius<const D: usize>(
         let gap = upper - lower;
         let converged = gap <= tol * upper.abs() || gap <= eps;
         let stuck = floor <= offset;
-        if converged || stuck || it >= max_iter || h - offset <= eps {
+        // The facet budget bounds memory (and time) where symmetric grasps make the hull
+        // explode: ZQ Example 1's cuboid needs 235k facets for 280 support points.
+        let full = hull.live > MAX_FACETS;
+        if converged || stuck || full || it >= max_iter || h - offset <= eps {
             return Inscribed::Radius {
                 lower: lower.min(upper),
                 upper,
