@@ -75,6 +75,17 @@ fn flat_dirs<const D: usize>(set: &WrenchSet<'_, D>, i: usize) -> Vec<[f64; D]> 
     }
 }
 
+/// The number of [`flat_dirs`] of contact `i`, without building them (row counts are taken on
+/// every Jacobian).
+fn flat_dims<const D: usize>(set: &WrenchSet<'_, D>, i: usize) -> usize {
+    match set.cols[i].model {
+        ContactModel::Fpc => 0,
+        ContactModel::Pcwf { .. } if D == 3 => 1,
+        ContactModel::Pcwf { .. } => 2,
+        _ => 3,
+    }
+}
+
 /// Whether `λ a + Σ α_k d_k` is `λ` times a point of `W_i` (the friction laws, eqs. 1–4).
 fn in_cone(model: ContactModel, lam: f64, alpha: &[f64]) -> bool {
     let slack = 1e-9 * lam.abs() + 1e-300;
@@ -104,7 +115,7 @@ fn rows_of<const D: usize>(set: &WrenchSet<'_, D>, c: &Con) -> usize {
         .terms
         .iter()
         .filter(|t| t.flat)
-        .map(|t| flat_dirs(set, t.contact).len())
+        .map(|t| flat_dims(set, t.contact))
         .sum::<usize>()
 }
 
@@ -380,7 +391,7 @@ fn update<const D: usize>(
         for ti in 0..cons[k].terms.len() {
             let t = cons[k].terms[ti];
             if t.flat {
-                let nd = flat_dirs(set, t.contact).len();
+                let nd = flat_dims(set, t.contact);
                 if !in_cone(set.cols[t.contact].model, lam, &z[r..r + nd]) {
                     cons[k].terms[ti].flat = false;
                     return Some(());
@@ -399,11 +410,7 @@ fn update<const D: usize>(
     // switch constraint `h_i = 0`, or a main term that went negative moves to the switch).
     let ul = norm(u);
     let nu = scale(1.0 / ul, u);
-    let h: Vec<f64> = set
-        .cols
-        .iter()
-        .map(|c| contact_support(c, &nu, set.cone).0 * ul)
-        .collect();
+    let h: Vec<f64> = set.contact_values(&nu).iter().map(|v| v * ul).collect();
     let member = |i: usize| cons.iter().any(|c| c.terms.iter().any(|t| t.contact == i));
     let room = rows(set, cons) < D;
     if wm {
@@ -621,6 +628,38 @@ pub fn active_set_newton<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn flat_dims_counts_flat_dirs() {
+        fn check<const D: usize>() {
+            for model in [
+                ContactModel::Fpc,
+                ContactModel::Pcwf { mu: 0.5 },
+                ContactModel::Sfcl { mu: 0.5, mu_s: 0.2 },
+                ContactModel::Sfce { mu: 0.5, mu_s: 0.2 },
+            ] {
+                let cols = [super::super::grasp_matrix::ContactColumns::<D> {
+                    a: [1.0; D],
+                    b: [0.5; D],
+                    c: [0.25; D],
+                    s: [0.125; D],
+                    model,
+                }];
+                let set = WrenchSet {
+                    cols: &cols,
+                    criterion: Criterion::W1,
+                    cone: super::super::support::Cone::Exact,
+                };
+                assert_eq!(
+                    flat_dims(&set, 0),
+                    flat_dirs(&set, 0).len(),
+                    "{model:?}, D = {D}"
+                );
+            }
+        }
+        check::<6>();
+        check::<3>();
+    }
 
     #[test]
     fn flat_combinations_obey_each_friction_law() {
