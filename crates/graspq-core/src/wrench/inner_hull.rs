@@ -60,6 +60,7 @@ impl Ord for Key {
 /// hull and a batch thousands, and growing these vectors anew each time (reallocation copies)
 /// was ~9% of the instructions. The round counter carries on with them, since the sub-ridge
 /// table and the visit stamps are valid only for the current round.
+#[derive(Default)]
 struct Buffers<const D: usize> {
     facets: Vec<Facet<D>>,
     heap: Vec<Key>,
@@ -77,24 +78,6 @@ struct Buffers<const D: usize> {
 }
 
 impl<const D: usize> Buffers<D> {
-    fn empty() -> Self {
-        Buffers {
-            facets: Vec::new(),
-            heap: Vec::new(),
-            stamp: Vec::new(),
-            vis: Vec::new(),
-            new: Vec::new(),
-            keys: Vec::new(),
-            table: Vec::new(),
-            stack: Vec::new(),
-            visible: Vec::new(),
-            horizon: Vec::new(),
-            free: Vec::new(),
-            ids: Vec::new(),
-            round: 0,
-        }
-    }
-
     /// A spare set of this thread's, or new ones.
     fn take() -> Self {
         SPARE
@@ -105,7 +88,7 @@ impl<const D: usize> Buffers<D> {
             })
             .ok()
             .flatten()
-            .unwrap_or_else(Buffers::empty)
+            .unwrap_or_default()
     }
 }
 
