@@ -87,10 +87,23 @@ fn chain_rule_gradient_matches_finite_differences() {
     }
 }
 
-/// The best of a 9⁴ grid over the two soft contacts' parameters (the corner
-/// `α4 = α5 = 40, β4 = 0, β5 = π`, both fingers across the handle at its head end).
-const GRID_BEST_W1: f64 = -1.1843;
-const GRID_BEST_WM: f64 = -2.3656;
+/// The best of a 9⁴ grid over the two soft contacts' parameters (α in steps of 10 mm, β in
+/// steps of π/8): the corner `α4 = α5 = 40, β4 = 0, β5 = π`, both fingers across the handle at
+/// its head end, with certified values −1.18408 and −2.33888.
+const GRID_BEST_W1: f64 = -1.18408;
+const GRID_BEST_WM: f64 = -2.33888;
+
+#[test]
+fn the_grid_optimum_is_the_certified_value_at_the_corner() {
+    let h = hammer();
+    let mut x = initial();
+    x[6..].copy_from_slice(&[40.0, 0.0, 40.0, PI]);
+    for (c, grid) in [(Criterion::W1, GRID_BEST_W1), (Criterion::WM, GRID_BEST_WM)] {
+        let d = grasp_at(&h, &x).distance(c);
+        assert!(d.certified && d.force_closure, "{c:?}: {d:?}");
+        assert!((d.d - grid).abs() < 1e-5, "{c:?}: {} vs {grid}", d.d);
+    }
+}
 
 #[test]
 fn zq_example2_hammer_search_reaches_the_grid_optimum() {
@@ -129,7 +142,11 @@ fn zq_example2_hammer_search_reaches_the_grid_optimum() {
             "{exact} vs {}",
             best.value
         );
-        assert!(exact <= grid * 0.97, "{c:?}: search {exact} vs grid {grid}");
+        // the search is off the grid, so it may beat it (by ~1e-4 here), never miss it by more
+        assert!(
+            exact <= grid * 0.9999,
+            "{c:?}: search {exact} vs grid {grid}"
+        );
         assert!(
             exact > paper,
             "{c:?}: certified {exact} below the paper's {paper}?"

@@ -72,7 +72,7 @@ pub fn run(_out: &Path) -> Result<(), String> {
     println!(
         "  The paper's values are lower because its inner maximisation over u (fmincon from the 7\n  \
          simplex vertices) can stop at a local maximum, which under-estimates d; graspq's d is\n  \
-         certified (GJK/EPA bounds). A 9⁴ grid of certified values gives −1.1843 / −2.3656 at\n  \
+         certified (GJK/EPA bounds). A 9⁴ grid of certified values gives −1.1841 / −2.3389 at\n  \
          α4 = α5 = 40, β4 = 0, β5 = π; the paper itself took 155 s per trial in Matlab."
     );
     Ok(())
