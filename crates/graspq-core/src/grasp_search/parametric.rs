@@ -290,10 +290,10 @@ pub fn optimize_parametric(
         .with_max_len(1) // trials differ widely in cost: one per task
         .map(|x0| {
             let x0c: Vec<f64> = (0..x0.len()).map(|i| x0[i].clamp(lo[i], hi[i])).collect();
-            let start_value = f(&x0c).map_or(f64::INFINITY, |v| v.0);
             let LocalMin {
                 x,
                 value,
+                start_value,
                 evaluations,
                 iterations,
             } = minimize_box(f, &x0c, &lo, &hi, opts.max_iter);
