@@ -138,6 +138,29 @@ fn benches(c: &mut Criterion) {
         }
     }
     g.finish();
+
+    // The centre is a kink where the search barely moves (its value is within 3e-4 of where
+    // it ends), so it is not a typical trial: also the centre and 8 seeded uniform starts on
+    // one thread, the time per trial being the time of all nine over 9.
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let mut g = c.benchmark_group("mesh_hammer_9_trials_1_thread");
+    g.sample_size(10);
+    for (name, crit) in [("w1", SearchCriterion::w1()), ("wm", SearchCriterion::wm())] {
+        let opts = SearchOptions {
+            criterion: crit,
+            starts: 9,
+            screen: 0,
+            seed: 2009,
+            ..Default::default()
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| one.install(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap())))
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(mesh, benches);
