@@ -92,6 +92,43 @@ fn sampling_is_area_weighted() {
 }
 
 #[test]
+fn a_settled_point_projects_back_onto_its_own_triangle() {
+    // Every vertex and edge midpoint of a box mesh lies on several triangles (with different
+    // normals on the box's edges), so projecting it again may pick any of them; a settled point
+    // is strictly inside the triangle it came from.
+    let m = unit_box().to_mesh(2).unwrap();
+    let (v, faces) = (m.vertices(), m.faces());
+    let mut ambiguous = 0;
+    for (fi, f) in faces.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (v[f[k] as usize], v[f[(k + 1) % 3] as usize]);
+            for point in [a, Point3::from((a.coords + b.coords) / 2.0)] {
+                let sp = graspq::mesh::SurfacePoint {
+                    point,
+                    normal: -m.face_normals()[fi],
+                    face: fi as u32,
+                };
+                if m.project(&sp.point).unwrap().face != sp.face {
+                    ambiguous += 1;
+                }
+                let settled = m.settle(sp);
+                // 1e-7 of the way to the centroid: well below any length of the triangle
+                assert!(
+                    (settled.point - point).norm() < 1e-7 * 40.0,
+                    "moved too far"
+                );
+                let again = m.project(&settled.point).unwrap();
+                assert_eq!(again.face, sp.face, "face {fi}, corner {k}");
+                assert_eq!(again.normal, sp.normal);
+                assert!((again.point - settled.point).norm() < 1e-12);
+            }
+        }
+    }
+    // (the test means something: most corners and edge midpoints project elsewhere unsettled)
+    assert!(ambiguous > faces.len(), "{ambiguous}");
+}
+
+#[test]
 fn projection_returns_closest_surface_points_with_inward_normals() {
     let b = unit_box();
     let m = b.to_mesh(2).unwrap();

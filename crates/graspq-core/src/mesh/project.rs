@@ -32,6 +32,21 @@ impl Mesh {
         }
     }
 
+    /// `sp` moved 1e-7 of the way towards the centroid of its triangle: strictly inside it, so
+    /// projecting the point again gives the same triangle and normal. A point on an edge or a
+    /// vertex belongs to several triangles and its normal is ambiguous; searches settle every
+    /// point they evaluate, so that the points they return determine the normals they scored.
+    pub fn settle(&self, sp: SurfacePoint) -> SurfacePoint {
+        let f = self.faces()[sp.face as usize];
+        let v = self.vertices();
+        let centroid =
+            (v[f[0] as usize].coords + v[f[1] as usize].coords + v[f[2] as usize].coords) / 3.0;
+        SurfacePoint {
+            point: sp.point + (centroid - sp.point.coords) * 1e-7,
+            ..sp
+        }
+    }
+
     /// Projects many points (flat index of a bad coordinate in errors: `3·point + axis`).
     pub fn project_many(&self, points: &[Point3<f64>]) -> Result<Vec<SurfacePoint>> {
         points
