@@ -6,7 +6,7 @@ use graspq::grasp_search::{
     score, score_batch,
 };
 use graspq::mesh::{ContactFrame, Cuboid, Mesh, Primitive, Surface};
-use graspq::wrench::{ContactModel, SpatialContact, SpatialGrasp, TorqueFrame};
+use graspq::wrench::{ContactModel, Criterion, SpatialContact, SpatialGrasp, TorqueFrame};
 use nalgebra::{Point3, Vector3};
 
 fn zq_box() -> Cuboid {
@@ -162,4 +162,46 @@ fn mesh_search_moves_contacts_along_the_surface_and_improves_the_grasp() {
             .kind(),
         "Shape"
     );
+}
+
+#[test]
+fn mesh_search_trials_return_the_grasps_they_scored() {
+    // A trial ending with a contact on a mesh edge used to be reported with the normal of one
+    // triangle and returned as a point that projects onto the other (on the mug, 3 trials of 64
+    // returned grasps up to +6.0 where they reported force closure at −0.88).
+    let mug = Mesh::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/objects/mug.obj"
+    ))
+    .unwrap();
+    let models = vec![ContactModel::Pcwf { mu: 0.5 }; 4];
+    let initial: Vec<Point3<f64>> = mug.sample_contacts(4, 5).iter().map(|p| p.point).collect();
+    let opts = SearchOptions {
+        starts: 24,
+        seed: 3,
+        ..Default::default()
+    };
+    let r = optimize_on_mesh(&mug, &models, &initial, &opts).unwrap();
+    for (i, t) in r.history.iter().enumerate() {
+        let frames: Vec<ContactFrame> = t
+            .params
+            .chunks_exact(3)
+            .map(|c| {
+                let p = mug.project(&Point3::new(c[0], c[1], c[2])).unwrap();
+                ContactFrame::from_point_normal(p.point, p.normal).unwrap()
+            })
+            .collect();
+        let v = SpatialGrasp::new(
+            contacts_of(&frames, &models).unwrap(),
+            TorqueFrame::Invariant,
+        )
+        .unwrap()
+        .distance_with(Criterion::W1, &opts.distance)
+        .d;
+        assert!(
+            (v - t.value).abs() <= 1e-6 * (1.0 + t.value.abs()),
+            "trial {i}: reported {} but its grasp scores {v}",
+            t.value
+        );
+    }
 }

@@ -117,8 +117,10 @@ def test_mesh_search_from_python():
     r = gq.optimize_grasp(m, ["pcwf"] * 4, init, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
     h0 = r["history"][0]
     assert h0["value"] < h0["start_value"]
-    q, _ = m.project(r["points"])
+    q, nq = m.project(r["points"])
     np.testing.assert_allclose(q, r["points"], atol=1e-9)
+    # the returned points project back onto the triangles whose normals were scored
+    np.testing.assert_array_equal(nq, r["normals"])
 
 
 def test_bad_meshes_raise_clear_errors():

@@ -101,7 +101,7 @@ fn local_search(
         let trial: Vec<SurfacePoint> = pts
             .iter()
             .zip(&grad)
-            .map(|(p, g)| mesh.project_unchecked(&(p.point - g * step)))
+            .map(|(p, g)| mesh.settle(mesh.project_unchecked(&(p.point - g * step))))
             .collect();
         let decrease: f64 = pts
             .iter()
@@ -165,7 +165,11 @@ pub fn optimize_on_mesh(
     for (i, m) in models.iter().enumerate() {
         m.validate(i)?;
     }
-    let first = mesh.project_many(initial)?;
+    let first: Vec<SurfacePoint> = mesh
+        .project_many(initial)?
+        .into_iter()
+        .map(|p| mesh.settle(p))
+        .collect();
     let starts: Vec<Vec<SurfacePoint>> = (0..opts.starts)
         .map(|s| {
             if s == 0 {
@@ -173,6 +177,9 @@ pub fn optimize_on_mesh(
             } else {
                 let seed = SeededRng::fork(opts.seed, s as u64).next_u64();
                 mesh.sample_contacts(models.len(), seed)
+                    .into_iter()
+                    .map(|p| mesh.settle(p))
+                    .collect()
             }
         })
         .collect();
