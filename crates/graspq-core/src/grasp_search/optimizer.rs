@@ -193,7 +193,8 @@ where
     let mut rng = SeededRng::new(0x6A5);
     // Inverse-Hessian approximation on the free coordinates; `None`: steepest descent (first
     // step 0.05 of the box in the steepest coordinate). `kept`: the approximation set aside
-    // while steepest descent and gradient sampling get past a kink, resumed after them.
+    // when its step fails, resumed after a gradient-sampling step gets past the kink (a
+    // steepest-descent step that does instead starts a new one).
     let mut h: Option<Vec<f64>> = None;
     let mut kept: Option<Vec<f64>> = None;
     let mut free = free_set(&p, &fixed);
@@ -242,7 +243,9 @@ where
             .flatten();
         if let Some(q) = searched {
             last_step = (0..n).map(|i| (q.s[i] - p.s[i]).abs()).fold(0.0, f64::max);
+            // (a steepest-descent step past a kink starts a new approximation)
             h = bfgs_update(h, &p, &q, &free);
+            kept = None;
             p = q;
             stuck = false;
             iterations += 1;
