@@ -400,11 +400,7 @@ fn min_norm_combination(grads: &[Vec<f64>]) -> Vec<f64> {
     let k = grads.len();
     let n = grads[0].len();
     let mut w = vec![1.0 / k as f64; k];
-    let lip: f64 = grads
-        .iter()
-        .map(|g| g.iter().map(|x| x * x).sum::<f64>())
-        .sum::<f64>()
-        .max(1e-300);
+    let lip: f64 = grads.iter().map(|g| dot(g, g)).sum::<f64>().max(1e-300);
     let all: Vec<usize> = (0..k).collect();
     let combo = |w: &[f64]| -> Vec<f64> {
         (0..n)
@@ -414,7 +410,7 @@ fn min_norm_combination(grads: &[Vec<f64>]) -> Vec<f64> {
     for _ in 0..200 {
         let r = combo(&w);
         for j in 0..k {
-            w[j] -= grads[j].iter().zip(&r).map(|(a, b)| a * b).sum::<f64>() / lip;
+            w[j] -= dot(&grads[j], &r) / lip;
         }
         super::sensitivity::project_simplex(&mut w, &all);
     }
