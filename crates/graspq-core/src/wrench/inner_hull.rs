@@ -395,7 +395,8 @@ impl<const D: usize> Hull<D> {
                 if self.stamp[gi] != round {
                     self.stamp[gi] = round;
                     let fg = &self.facets[gi];
-                    self.vis[gi] = dot(&fg.normal, &p) > fg.low - eps; // coplanar counts as visible
+                    // (eps > 0: a facet coplanar with p counts as visible; eps < 0: hidden)
+                    self.vis[gi] = dot(&fg.normal, &p) > fg.low - eps;
                     if self.vis[gi] {
                         stack.push(g);
                     }
