@@ -26,6 +26,7 @@ use super::inscribed_radius::{Inscribed, inscribed_radius};
 use super::linalg::scale;
 use super::nearest_point::{Nearest, nearest_point};
 use super::polish::polish;
+use super::ray_exit::ray_exit_normal;
 use super::support::Cone;
 use crate::error::{GraspqError, Result};
 use nalgebra::SVector;
@@ -107,6 +108,86 @@ impl<const D: usize> Distance<D> {
         self.bound - self.d
     }
 }
+
+/// The directions a local look near `u` tries (module docs of [`super::ray_exit`]): `u` itself,
+/// then `−n` for the normals `n` where the rays from the origin along `−u` and along `u` leave
+/// `W` — the second ray because grasps near a symmetric one often have two worst directions,
+/// nearly opposite. The rays start inside `W` only where the grasp looks force closure
+/// (`q(u) < 0`), so elsewhere only `u` is tried. `visit(u, q(u))` returns `true` to stop.
+fn local_look<const D: usize>(
+    set: &WrenchSet<'_, D>,
+    u: &[f64; D],
+    mut visit: impl FnMut(&[f64; D], f64) -> bool,
+) {
+    let q0 = set.q(u);
+    if visit(u, q0) || q0.is_nan() || q0 >= 0.0 {
+        return;
+    }
+    for e in [scale(-1.0, u), *u] {
+        if let Some((n, h)) = ray_exit_normal(set, &e, RAY_STEPS) {
+            if visit(&scale(-1.0, &n), -h) {
+                return;
+            }
+        }
+    }
+}
+
+/// Whether `d(0, W) > threshold` is shown by a value the objective attains near `u`, a worst
+/// direction of a nearby grasp (e.g. the previous point of a search): `q` (eq. 9) at the
+/// directions of a local look (see [`local_worst_direction`]). Every attained value is a lower
+/// bound of the maximum over the sphere, so `true` is never wrong; `false` means only that the
+/// look could not tell. Used to reject line-search points of grasp searches without the global
+/// certificate ([`crate::grasp_search::optimizer`]).
+pub fn distance_exceeds<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    cone: Cone,
+    u: &[f64; D],
+    threshold: f64,
+) -> bool {
+    let set = WrenchSet {
+        cols,
+        criterion,
+        cone,
+    };
+    let mut exceeds = false;
+    local_look(&set, u, |_, q| {
+        exceeds = q > threshold;
+        exceeds
+    });
+    exceeds
+}
+
+/// The best direction of a local look near `u` and its value `q`: `u`, and the supporting
+/// normals where the rays from the origin along `∓u` leave `W` ([`ray_exit_normal`]). It is
+/// usually the worst direction of the nearby local maximum (exactly so on a flat facet of `W`),
+/// but it is not certified: `q` is only a lower bound of `d(0, W)`. Grasp searches take their
+/// gradient samples from it ([`crate::grasp_search::optimizer`]).
+pub fn local_worst_direction<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    cone: Cone,
+    u: &[f64; D],
+) -> ([f64; D], f64) {
+    let set = WrenchSet {
+        cols,
+        criterion,
+        cone,
+    };
+    let mut best = (*u, f64::NEG_INFINITY);
+    local_look(&set, u, |v, q| {
+        if q > best.1 {
+            best = (*v, q);
+        }
+        false
+    });
+    best
+}
+
+/// Advancement steps per ray of a local look. On the ZQ hammer's line searches one step (one
+/// GJK solve from the supporting hyperplane of `u`) rejects nearly as many points as six, at
+/// a fifth of the cost of four.
+const RAY_STEPS: usize = 1;
 
 /// `d(0, W)` for the contacts' columns (the core of every public distance call).
 pub fn distance_of<const D: usize>(

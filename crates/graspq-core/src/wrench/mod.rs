@@ -19,6 +19,7 @@ pub mod inscribed_radius;
 pub mod linalg;
 pub mod nearest_point;
 pub mod polish;
+pub mod ray_exit;
 pub mod support;
 
 pub use aggregate::{
@@ -27,6 +28,8 @@ pub use aggregate::{
 pub use batch::{BatchContact, BatchSpec, distance_batch};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
-pub use distance::{Distance, DistanceOptions, distance_of};
+pub use distance::{
+    Distance, DistanceOptions, distance_exceeds, distance_of, local_worst_direction,
+};
 pub use grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use support::{Cone, contact_q, contact_support, linearised_generators};
