@@ -4,7 +4,7 @@
 //! fmincon from random starts): d(0,W_c^1) = −3.0704, d(0,W_c^M) = −8.6342 (N·mm units: the
 //! invariant frame scales forces by R in mm).
 use graspq::grasp_search::{
-    ParamContact, SearchCriterion, SearchOptions, contacts_of, objective_sensitivity,
+    ParamContact, SearchCriterion, SearchOptions, contacts_of, evaluate, objective_sensitivity,
     optimize_parametric,
 };
 use graspq::mesh::Surface;
@@ -159,6 +159,39 @@ fn zq_example2_hammer_search_reaches_the_grid_optimum() {
         );
         assert_eq!(r.history.len(), n);
         assert!(r.history.iter().all(|t| t.value <= t.start_value));
+    }
+}
+
+#[test]
+fn screened_hammer_trials_return_the_values_of_their_grasps() {
+    // Line-search points rejected by the local look and gradient samples taken from it are not
+    // evaluations; what a trial returns is: its value is the search's own (certified to the
+    // search tolerance) distance at its parameters, bit for bit.
+    let h = hammer();
+    let models: Vec<ContactModel> = h.iter().map(|c| c.model).collect();
+    for criterion in [SearchCriterion::w1(), SearchCriterion::wm()] {
+        let opts = SearchOptions {
+            criterion: criterion.clone(),
+            starts: 3,
+            seed: 11,
+            ..Default::default()
+        };
+        let r = optimize_parametric(&h, &initial(), &opts).unwrap();
+        for t in &r.history {
+            let frames: Vec<_> = h
+                .iter()
+                .enumerate()
+                .map(|(j, pc)| pc.surface.contact(&t.params[2 * j..2 * j + 2]).unwrap())
+                .collect();
+            let ev = evaluate(&frames, &models, &criterion, &opts.distance).unwrap();
+            assert_eq!(ev.value, t.value, "{criterion:?}");
+            assert!(t.value <= t.start_value);
+        }
+        let screened: usize = r.history.iter().map(|t| t.screened).sum();
+        let looks: usize = r.history.iter().map(|t| t.local_looks).sum();
+        let evals: usize = r.history.iter().map(|t| t.evaluations).sum();
+        // (on these trials the look saves more evaluations than remain)
+        assert!(screened + looks > evals, "{screened} + {looks} vs {evals}");
     }
 }
 

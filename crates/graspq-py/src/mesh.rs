@@ -555,7 +555,10 @@ fn criterion_of(
 /// * `object` a Mesh: contacts move along the surface, `initial` `(m, 3)` points.
 ///
 /// `criterion` `"w1"`/`"wm"` (minimise `d`) or `"q"` (maximise LBR's `Q`). Returns a dict
-/// `{"value", "params", "points", "normals", "history"}` (`value` is `d`, or `−Q`).
+/// `{"value", "params", "points", "normals", "history"}` (`value` is `d`, or `−Q`); each trial
+/// of `history` is `{"start", "start_value", "params", "value", "evaluations", "screened",
+/// "local_looks"}`: certified evaluations, line-search points rejected without one, and
+/// gradient samples taken from a local look (parametric searches; 0 on meshes).
 #[pyfunction]
 #[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0))]
 #[allow(clippy::too_many_arguments)]
@@ -680,6 +683,8 @@ fn optimize_grasp<'py>(
         h.set_item("params", vec1(py_, t.params.clone()))?;
         h.set_item("value", t.value)?;
         h.set_item("evaluations", t.evaluations)?;
+        h.set_item("screened", t.screened)?;
+        h.set_item("local_looks", t.local_looks)?;
         hist.append(h)?;
     }
     d.set_item("history", hist)?;

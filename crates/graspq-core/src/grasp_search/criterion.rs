@@ -7,8 +7,9 @@ use crate::Result;
 use crate::mesh::ContactFrame;
 use crate::wrench::{
     ContactModel, Criterion, DistanceOptions, SpatialContact, SpatialGrasp, TorqueFrame,
+    distance_exceeds, local_worst_direction,
 };
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector6};
 
 /// What to optimise.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,25 +63,90 @@ pub fn contacts_of(
         .collect()
 }
 
-/// The value to *minimise* (`d`, or `−Q`) and, for distances, the sensitivities to each frame.
-/// `Err` for geometry the measures reject (e.g. coincident contacts).
+/// The quality at one grasp, as a search sees it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// The value to *minimise*: `d`, or `−Q`.
+    pub value: f64,
+    /// For distances, the sensitivities to each contact frame.
+    pub sensitivities: Option<Vec<FrameSensitivity>>,
+    /// For distances, the worst direction `u*`.
+    pub worst_direction: Option<Vector6<f64>>,
+}
+
+/// The value to minimise at `frames` (see [`Evaluation`]). `Err` for geometry the measures
+/// reject (e.g. coincident contacts).
 pub fn evaluate(
     frames: &[ContactFrame],
     models: &[ContactModel],
     criterion: &SearchCriterion,
     opts: &DistanceOptions,
-) -> Result<(f64, Option<Vec<FrameSensitivity>>)> {
+) -> Result<Evaluation> {
     let contacts = contacts_of(frames, models)?;
     match criterion {
         SearchCriterion::Distance { criterion, frame } => {
             let grasp = SpatialGrasp::new(contacts, *frame)?;
             let d = grasp.distance_with(*criterion, opts);
             let (_, sens) = objective_sensitivity(frames, models, frame, *criterion, &d.u)?;
-            Ok((d.d, Some(sens)))
+            Ok(Evaluation {
+                value: d.d,
+                sensitivities: Some(sens),
+                worst_direction: Some(d.u),
+            })
         }
         SearchCriterion::Stiffness { kn, kt, object } => {
             let q = stiffness_q(object, &contacts, *kn, *kt)?.map_or(0.0, |s| s.q);
-            Ok((-q, None))
+            Ok(Evaluation {
+                value: -q,
+                sensitivities: None,
+                worst_direction: None,
+            })
         }
     }
+}
+
+/// Whether the distance to minimise exceeds `threshold` at `frames`, shown by a value it
+/// attains near `u`, the worst direction of a grasp nearby ([`distance_exceeds`]): the screen
+/// of [`super::optimizer::minimize_box_screened`]. `false` when it cannot tell, for geometry
+/// the measures reject, and for `Q`.
+pub fn exceeds(
+    frames: &[ContactFrame],
+    models: &[ContactModel],
+    criterion: &SearchCriterion,
+    opts: &DistanceOptions,
+    u: &Vector6<f64>,
+    threshold: f64,
+) -> bool {
+    let SearchCriterion::Distance { criterion, frame } = criterion else {
+        return false;
+    };
+    let grasp = contacts_of(frames, models).and_then(|c| SpatialGrasp::new(c, *frame));
+    grasp.is_ok_and(|g| {
+        distance_exceeds(g.columns(), *criterion, opts.cone, &(*u).into(), threshold)
+    })
+}
+
+/// The distance to minimise at `frames` from a local look near `u`, the worst direction of a
+/// grasp nearby ([`local_worst_direction`]): not certified, the value is a lower bound of the
+/// distance and the sensitivities are those of the local maximum found. `None` for `Q` (and
+/// for geometry the measures reject).
+pub fn evaluate_near(
+    frames: &[ContactFrame],
+    models: &[ContactModel],
+    criterion: &SearchCriterion,
+    opts: &DistanceOptions,
+    u: &Vector6<f64>,
+) -> Option<Evaluation> {
+    let SearchCriterion::Distance { criterion, frame } = criterion else {
+        return None;
+    };
+    let grasp = SpatialGrasp::new(contacts_of(frames, models).ok()?, *frame).ok()?;
+    let (v, q) = local_worst_direction(grasp.columns(), *criterion, opts.cone, &(*u).into());
+    let v = Vector6::from(v);
+    let (_, sens) = objective_sensitivity(frames, models, frame, *criterion, &v).ok()?;
+    Some(Evaluation {
+        value: q,
+        sensitivities: Some(sens),
+        worst_direction: Some(v),
+    })
 }

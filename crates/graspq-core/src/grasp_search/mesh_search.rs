@@ -32,8 +32,9 @@ fn value_and_tangent_gradient(
     h: f64,
 ) -> Option<(f64, Vec<Vector3<f64>>)> {
     let frames = frames_of(points);
-    let (value, sens) = evaluate(&frames, models, &opts.criterion, &opts.distance).ok()?;
-    let grads = match sens {
+    let ev = evaluate(&frames, models, &opts.criterion, &opts.distance).ok()?;
+    let value = ev.value;
+    let grads = match ev.sensitivities {
         Some(s) => frames
             .iter()
             .zip(&s)
@@ -50,10 +51,10 @@ fn value_and_tangent_gradient(
                     fm[j].r -= dir * h;
                     let vp = evaluate(&fp, models, &opts.criterion, &opts.distance)
                         .ok()?
-                        .0;
+                        .value;
                     let vm = evaluate(&fm, models, &opts.criterion, &opts.distance)
                         .ok()?
-                        .0;
+                        .value;
                     gj += dir * ((vp - vm) / (2.0 * h));
                 }
                 g.push(gj);
@@ -89,6 +90,8 @@ fn local_search(
             params: start_flat,
             value: f64::INFINITY,
             evaluations,
+            screened: 0,
+            local_looks: 0,
             iterations: 0,
         };
     };
@@ -127,6 +130,8 @@ fn local_search(
         params: flat(&pts),
         value,
         evaluations,
+        screened: 0,
+        local_looks: 0,
         iterations,
     }
 }

@@ -20,10 +20,10 @@ pub mod sensitivity;
 pub mod zq_hammer;
 
 pub use batch::score_batch;
-pub use criterion::{SearchCriterion, contacts_of, evaluate};
+pub use criterion::{Evaluation, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds};
 pub use mesh_search::optimize_on_mesh;
 pub use object::{ObjectGeometry, PRIMITIVE_RESOLUTION};
-pub use optimizer::{LocalMin, minimize_box};
+pub use optimizer::{LocalMin, minimize_box, minimize_box_screened};
 pub use parametric::{
     ParamContact, SearchOptions, SearchResult, Trial, optimize_parametric, search_distance_options,
 };

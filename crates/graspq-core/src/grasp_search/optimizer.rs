@@ -18,9 +18,33 @@
 //!   the resolution [`EPS_MIN`]. BFGS resumes after each sampling step with the approximation
 //!   it had.
 //!
-//! On the ZQ hammer (64 seeded starts, no screening) this reaches the best known `W_c^1` and
+//! On the ZQ hammer (64 seeded starts, no start screening) this reached the best known `W_c^1` and
 //! `W_c^M` optima from 10 and 18 starts with 165 evaluations per start; the projected gradient
 //! method with Barzilai–Borwein steps it replaced reached them from none, with 266.
+//!
+//! Most of the evaluations of these two methods need no certified value, and
+//! [`minimize_box_screened`] lets the caller skip them:
+//!
+//! * **Rejected line-search points.** A rejection needs no exact value: any value the objective
+//!   *attains* at the point above the sufficient-decrease threshold proves it. The caller's
+//!   screen looks for one near the worst direction of the point the line search starts from
+//!   (for a distance: the objective there and at the normals where the rays along it leave the
+//!   wrench set, [`crate::wrench::distance_exceeds`]); only points it cannot reject are
+//!   evaluated. Since an attained value never exceeds the maximum, a screened point is one the
+//!   exact objective rejects too (the search's own evaluations are certified only to their
+//!   `tol`, so the screen can be the more accurate of the two).
+//! * **Gradient samples.** Gradient sampling needs gradients at random points within `ε` of the
+//!   current one, not values, so it takes them from the caller's local look near the current
+//!   point's worst direction ([`crate::wrench::local_worst_direction`]). Such a gradient is that
+//!   of the nearby local maximum, which is the objective's unless another maximum overtakes it
+//!   within `ε`. A wrong one makes a poorer direction, not a wrong result: the direction's line
+//!   search is screened and evaluated like any other, so every accepted step lowers an
+//!   evaluated value, and the value the search returns is an evaluated one.
+//!
+//! On the ZQ hammer (9 trials, one thread) the two cut the certified evaluations per trial from
+//! 153 to 55 (`W_c^1`) and 167 to 38 (`W_c^M`), and over 64 seeded starts as many reached the
+//! best known optima as without them (10 and 18).
+
 use crate::mesh::SeededRng;
 
 /// Radius of the first gradient-sampling ball (unit-box coordinates).
@@ -51,6 +75,10 @@ pub struct LocalMin {
     pub start_value: f64,
     /// Objective evaluations used.
     pub evaluations: usize,
+    /// Line-search points rejected by the caller's screen without an evaluation.
+    pub screened: usize,
+    /// Gradient samples taken from the caller's local look instead of an evaluation.
+    pub local_looks: usize,
     /// Accepted steps.
     pub iterations: usize,
 }
@@ -63,36 +91,83 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// A point of the search (unit-box coordinates) with its value and gradient.
+/// A point of the search (unit-box coordinates) with its value, gradient and the caller's hint
+/// for screening points near it.
 #[derive(Clone)]
-struct Point {
+struct Point<H> {
     s: Vec<f64>,
     f: f64,
     g: Vec<f64>,
+    hint: H,
+}
+
+/// A value, its gradient and the caller's hint.
+type Valued<H> = Option<(f64, Vec<f64>, H)>;
+
+/// The evaluations and screens of one search, in unit-box coordinates.
+struct Oracle<'a, H> {
+    eval: &'a dyn Fn(&[f64]) -> Valued<H>,
+    /// `exceeds(s, hint, t)`: whether a value attained at `s` is above `t` (the hint comes from
+    /// an evaluated point nearby); `false` when it cannot tell.
+    exceeds: &'a dyn Fn(&[f64], &H, f64) -> bool,
+    /// `near(s, hint)`: a value attained at `s` and its gradient, from a local look near the
+    /// hint's point (not certified: a lower bound of the value); `None` when it has none.
+    near: &'a dyn Fn(&[f64], &H) -> Valued<H>,
+    evaluations: usize,
+    looks: usize,
+    screened: usize,
+}
+
+impl<H> Oracle<'_, H> {
+    fn eval(&mut self, s: Vec<f64>) -> Option<Point<H>> {
+        self.evaluations += 1;
+        let (f, g, hint) = (self.eval)(&s)?;
+        Some(Point { s, f, g, hint })
+    }
+
+    /// A gradient sample at `s`: from a local look near `hint` where the caller has one, else
+    /// a full evaluation.
+    fn sample(&mut self, s: Vec<f64>, hint: &H) -> Option<Vec<f64>> {
+        if let Some((_, g, _)) = (self.near)(&s, hint) {
+            self.looks += 1;
+            return Some(g);
+        }
+        self.eval(s).map(|q| q.g)
+    }
+
+    /// The point if it may lie below `threshold` (evaluated), `None` if it does not (screened
+    /// out, or evaluated above it) or is undefined.
+    fn below(&mut self, s: Vec<f64>, near: &H, threshold: f64) -> Option<Point<H>> {
+        if (self.exceeds)(&s, near, threshold) {
+            self.screened += 1;
+            return None;
+        }
+        self.eval(s).filter(|q| q.f <= threshold)
+    }
 }
 
 /// The weak Wolfe line search of Lewis & Overton (2013, §4.2) along `d` from `p`, with the step
 /// cut at `t_max` (where `d` meets the box): bisection and doubling on the bracket of steps that
 /// satisfy the sufficient-decrease but not yet the curvature condition. Returns the point
 /// reached, or `None` when no step gave a sufficient decrease.
-fn weak_wolfe<E>(eval: &E, p: &Point, d: &[f64], t_max: f64, evals: &mut usize) -> Option<Point>
-where
-    E: Fn(&[f64]) -> Option<(f64, Vec<f64>)>,
-{
+fn weak_wolfe<H: Clone>(
+    oracle: &mut Oracle<'_, H>,
+    p: &Point<H>,
+    d: &[f64],
+    t_max: f64,
+) -> Option<Point<H>> {
     let slope = dot(&p.g, d);
     let (mut alpha, mut beta) = (0.0, f64::INFINITY);
     let mut t = t_max.min(1.0);
-    let mut best: Option<Point> = None;
+    let mut best: Option<Point<H>> = None;
     for k in 0..LINE_SEARCH_EVALS {
         let s: Vec<f64> =
             p.s.iter()
                 .zip(d)
                 .map(|(x, dx)| (x + t * dx).clamp(0.0, 1.0))
                 .collect();
-        *evals += 1;
-        match eval(&s) {
-            Some((f, g)) if f <= p.f + WOLFE_C1 * t * slope => {
-                let q = Point { s, f, g };
+        match oracle.below(s, &p.hint, p.f + WOLFE_C1 * t * slope) {
+            Some(q) => {
                 let curved = dot(&q.g, d) >= WOLFE_C2 * slope;
                 best = Some(q);
                 if curved || t >= t_max {
@@ -100,7 +175,7 @@ where
                 }
                 alpha = t;
             }
-            _ => beta = t,
+            None => beta = t,
         }
         // no decrease down to 1/128 of the step: a kink here, for gradient sampling
         if best.is_none() && k + 1 >= 8 {
@@ -117,7 +192,7 @@ where
 
 /// The coordinates free to move at `p`: not fixed by `lo == hi`, and not at a bound with the
 /// gradient pushing outward.
-fn free_set(p: &Point, fixed: &[bool]) -> Vec<bool> {
+fn free_set<H>(p: &Point<H>, fixed: &[bool]) -> Vec<bool> {
     (0..p.s.len())
         .map(|i| {
             let held = (p.s[i] <= 0.0 && p.g[i] > 0.0) || (p.s[i] >= 1.0 && p.g[i] < 0.0);
@@ -133,6 +208,36 @@ pub fn minimize_box<F>(f: F, x0: &[f64], lo: &[f64], hi: &[f64], max_iter: usize
 where
     F: Fn(&[f64]) -> Option<(f64, Vec<f64>)>,
 {
+    minimize_box_screened(
+        |x: &[f64]| f(x).map(|(v, g)| (v, g, ())),
+        |_: &[f64], _: &(), _: f64| false,
+        |_: &[f64], _: &()| None,
+        x0,
+        lo,
+        hi,
+        max_iter,
+    )
+}
+
+/// [`minimize_box`] with a screen for line-search points (module docs): `f` returns a hint with
+/// its value and gradient (e.g. the worst direction of a distance), and `exceeds(x, hint, t)`
+/// says whether the objective attains a value above `t` at `x`, given the hint of an evaluated
+/// point nearby. It must never say so wrongly (it may say `false` whenever it cannot tell).
+pub fn minimize_box_screened<H, F, X, N>(
+    f: F,
+    exceeds: X,
+    near: N,
+    x0: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+    max_iter: usize,
+) -> LocalMin
+where
+    H: Clone,
+    F: Fn(&[f64]) -> Option<(f64, Vec<f64>, H)>,
+    X: Fn(&[f64], &H, f64) -> bool,
+    N: Fn(&[f64], &H) -> Option<(f64, Vec<f64>, H)>,
+{
     let n = x0.len();
     let scale: Vec<f64> = (0..n).map(|i| hi[i] - lo[i]).collect();
     let fixed: Vec<bool> = scale.iter().map(|&d| d <= 0.0).collect();
@@ -147,12 +252,9 @@ where
             })
             .collect()
     };
-    let eval = |s: &[f64]| -> Option<(f64, Vec<f64>)> {
-        let (v, g) = f(&to_x(s))?;
-        if !v.is_finite() {
-            return None;
-        }
-        let gs = (0..n)
+    // the gradient in unit-box coordinates
+    let scaled = |g: &[f64]| -> Vec<f64> {
+        (0..n)
             .map(|i| {
                 if !fixed[i] && g[i].is_finite() {
                     g[i] * scale[i]
@@ -160,8 +262,27 @@ where
                     0.0
                 }
             })
-            .collect();
-        Some((v, gs))
+            .collect()
+    };
+    let eval = |s: &[f64]| -> Option<(f64, Vec<f64>, H)> {
+        let (v, g, hint) = f(&to_x(s))?;
+        if !v.is_finite() {
+            return None;
+        }
+        Some((v, scaled(&g), hint))
+    };
+    let screen = |s: &[f64], hint: &H, t: f64| exceeds(&to_x(s), hint, t);
+    let look = |s: &[f64], hint: &H| -> Option<(f64, Vec<f64>, H)> {
+        let (v, g, h) = near(&to_x(s), hint)?;
+        v.is_finite().then(|| (v, scaled(&g), h))
+    };
+    let mut oracle = Oracle {
+        eval: &eval,
+        exceeds: &screen,
+        near: &look,
+        evaluations: 0,
+        looks: 0,
+        screened: 0,
     };
     let s0: Vec<f64> = (0..n)
         .map(|i| {
@@ -172,21 +293,18 @@ where
             }
         })
         .collect();
-    let mut evaluations = 1;
-    let Some((f0, g0)) = eval(&s0) else {
+    let Some(mut p) = oracle.eval(s0.clone()) else {
         return LocalMin {
             x: to_x(&s0),
             value: f64::INFINITY,
             start_value: f64::INFINITY,
-            evaluations,
+            evaluations: 1,
+            screened: 0,
+            local_looks: 0,
             iterations: 0,
         };
     };
-    let mut p = Point {
-        s: s0,
-        f: f0,
-        g: g0,
-    };
+    let f0 = p.f;
     let n_free = fixed.iter().filter(|&&x| !x).count();
     let mut iterations = 0;
     let mut eps = EPS_START;
@@ -239,7 +357,7 @@ where
         }
         // (a steepest-descent search that failed at this point would fail again)
         let searched = (norm_inf(&gf) > 0.0 && t_max > 0.0 && !(stuck && h.is_none()))
-            .then(|| weak_wolfe(&eval, &p, &d, t_max, &mut evaluations))
+            .then(|| weak_wolfe(&mut oracle, &p, &d, t_max))
             .flatten();
         if let Some(q) = searched {
             last_step = (0..n).map(|i| (q.s[i] - p.s[i]).abs()).fold(0.0, f64::max);
@@ -263,7 +381,7 @@ where
         if eps < EPS_MIN {
             break;
         }
-        if let Some(q) = sampling_step(&eval, &p, &fixed, n_free, eps, &mut rng, &mut evaluations) {
+        if let Some(q) = sampling_step(&mut oracle, &p, &fixed, n_free, eps, &mut rng) {
             h = kept
                 .take()
                 .and_then(|k| bfgs_update(Some(k), &p, &q, &free));
@@ -278,7 +396,9 @@ where
         x: to_x(&p.s),
         value: p.f,
         start_value: f0,
-        evaluations,
+        evaluations: oracle.evaluations,
+        screened: oracle.screened,
+        local_looks: oracle.looks,
         iterations,
     }
 }
@@ -308,7 +428,12 @@ fn restrict(mut h: Vec<f64>, old: &[bool], new: &[bool]) -> Vec<f64> {
 /// The BFGS update (Nocedal & Wright eq. 6.17) of the inverse Hessian `h` on the `free`
 /// coordinates for the step `p → q`, the identity scaled by eq. 6.20 when `h` is `None`; `h`
 /// unchanged when the curvature `sᵀy` is not positive (a step cut at the box, or across a kink).
-fn bfgs_update(h: Option<Vec<f64>>, p: &Point, q: &Point, free: &[bool]) -> Option<Vec<f64>> {
+fn bfgs_update<H>(
+    h: Option<Vec<f64>>,
+    p: &Point<H>,
+    q: &Point<H>,
+    free: &[bool],
+) -> Option<Vec<f64>> {
     let n = p.s.len();
     let ds: Vec<f64> = (0..n)
         .map(|i| if free[i] { q.s[i] - p.s[i] } else { 0.0 })
@@ -345,18 +470,14 @@ fn bfgs_update(h: Option<Vec<f64>>, p: &Point, q: &Point, free: &[bool]) -> Opti
 /// One gradient-sampling step (Burke, Lewis & Overton 2005) of radius `eps` from `p`: gradients
 /// at `2·n_free + 2` seeded points of the `eps`-box, the negative minimum-norm combination as
 /// direction, and a halving line search from length `eps`. `None` when it found no decrease.
-fn sampling_step<E>(
-    eval: &E,
-    p: &Point,
+fn sampling_step<H>(
+    oracle: &mut Oracle<'_, H>,
+    p: &Point<H>,
     fixed: &[bool],
     n_free: usize,
     eps: f64,
     rng: &mut SeededRng,
-    evaluations: &mut usize,
-) -> Option<Point>
-where
-    E: Fn(&[f64]) -> Option<(f64, Vec<f64>)>,
-{
+) -> Option<Point<H>> {
     let n = p.s.len();
     let mut grads = vec![p.g.clone()];
     for _ in 0..2 * n_free + 2 {
@@ -369,8 +490,7 @@ where
                 }
             })
             .collect();
-        *evaluations += 1;
-        if let Some((_, g)) = eval(&x) {
+        if let Some(g) = oracle.sample(x, &p.hint) {
             grads.push(g);
         }
     }
@@ -384,11 +504,12 @@ where
         let s: Vec<f64> = (0..n)
             .map(|i| (p.s[i] - t * dir[i]).clamp(0.0, 1.0))
             .collect();
-        *evaluations += 1;
-        if let Some((f, g)) = eval(&s) {
-            if f < p.f - 1e-6 * t * dnorm * dnorm {
-                return Some(Point { s, f, g });
-            }
+        let threshold = p.f - 1e-6 * t * dnorm * dnorm;
+        if let Some(q) = oracle
+            .below(s, &p.hint, threshold)
+            .filter(|q| q.f < threshold)
+        {
+            return Some(q);
         }
         t *= 0.5;
     }
@@ -418,98 +539,5 @@ fn min_norm_combination(grads: &[Vec<f64>]) -> Vec<f64> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn minimises_a_quadratic_with_an_active_bound() {
-        // min (x-3)² + 10 (y-0.5)² over [0,2]×[0,1]: x* = 2 (bound), y* = 0.5.
-        let f = |x: &[f64]| {
-            Some((
-                (x[0] - 3.0).powi(2) + 10.0 * (x[1] - 0.5).powi(2),
-                vec![2.0 * (x[0] - 3.0), 20.0 * (x[1] - 0.5)],
-            ))
-        };
-        let r = minimize_box(f, &[0.1, 0.9], &[0.0, 0.0], &[2.0, 1.0], 100);
-        assert!(
-            (r.x[0] - 2.0).abs() < 1e-9 && (r.x[1] - 0.5).abs() < 1e-6,
-            "{r:?}"
-        );
-        assert!((r.value - 1.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn follows_a_nonsmooth_diagonal_valley() {
-        // f = 5|x − y| + (x + y): the minimum over [0,1]² is at the corner (0, 0), reached only
-        // along the kinked diagonal valley.
-        let f = |x: &[f64]| {
-            let s = (x[0] - x[1]).signum();
-            Some((
-                5.0 * (x[0] - x[1]).abs() + x[0] + x[1],
-                vec![5.0 * s + 1.0, -5.0 * s + 1.0],
-            ))
-        };
-        let r = minimize_box(f, &[0.9, 0.7], &[0.0, 0.0], &[1.0, 1.0], 200);
-        assert!(r.value < 1e-3, "{r:?}");
-    }
-
-    #[test]
-    fn walks_down_the_nonsmooth_rosenbrock_ridge() {
-        // Lewis & Overton's (2013) example f = 8|x² − y| + (1 − x)²: the minimum (1, 1) lies at
-        // the end of a curved V-shaped ridge, where gradient steps zig-zag across the kink.
-        let f = |x: &[f64]| {
-            let k = x[0] * x[0] - x[1];
-            let s = if k >= 0.0 { 1.0 } else { -1.0 };
-            Some((
-                8.0 * k.abs() + (1.0 - x[0]).powi(2),
-                vec![16.0 * s * x[0] - 2.0 * (1.0 - x[0]), -8.0 * s],
-            ))
-        };
-        let r = minimize_box(f, &[-1.0, 1.5], &[-2.0, -2.0], &[2.0, 2.0], 200);
-        assert!(r.value < 1e-6, "{r:?}");
-        assert!(
-            (r.x[0] - 1.0).abs() < 1e-3 && (r.x[1] - 1.0).abs() < 2e-3,
-            "{r:?}"
-        );
-        assert_eq!(r.start_value, f(&[-1.0, 1.5]).unwrap().0);
-        // (373 evaluations; the projected gradient method this replaced stopped at f = 3e-5
-        // after its 200 steps and 1218 evaluations)
-        assert!(r.evaluations < 600, "{} evaluations", r.evaluations);
-    }
-
-    #[test]
-    fn a_quasi_newton_step_pointing_out_of_the_box_is_held_at_the_bound() {
-        // f = (x + y − 3)² + 4(x − y)² over [0, 1]²: the minimum sits at the corner (1, 1), which
-        // the coupled Hessian's steps overshoot in both coordinates.
-        let f = |x: &[f64]| {
-            let (a, b) = (x[0] + x[1] - 3.0, x[0] - x[1]);
-            Some((
-                a * a + 4.0 * b * b,
-                vec![2.0 * a + 8.0 * b, 2.0 * a - 8.0 * b],
-            ))
-        };
-        let r = minimize_box(f, &[0.0, 0.3], &[0.0, 0.0], &[1.0, 1.0], 100);
-        assert!(
-            (r.x[0] - 1.0).abs() < 1e-9 && (r.x[1] - 1.0).abs() < 1e-9,
-            "{r:?}"
-        );
-        assert!((r.value - 1.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn restrict_clears_held_coordinates_and_starts_freed_ones_at_the_mean_diagonal() {
-        let h = vec![2.0, 0.5, 0.1, 0.5, 4.0, 0.2, 0.1, 0.2, 9.0];
-        let r = restrict(h, &[true, true, false], &[true, false, true]);
-        assert_eq!(r, vec![2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0]);
-    }
-
-    #[test]
-    fn undefined_start_returns_infinity_without_moving() {
-        let r = minimize_box(|_| None, &[0.5], &[0.0], &[1.0], 10);
-        assert_eq!(
-            (r.value, r.start_value, r.evaluations),
-            (f64::INFINITY, f64::INFINITY, 1)
-        );
-        assert_eq!(r.x, vec![0.5]);
-    }
-}
+#[path = "optimizer_tests.rs"]
+mod tests;

@@ -1,11 +1,12 @@
 //! Grasp search over surface parameters within bounds (ZQ Example 2): multi-start projected
 //! gradient descent, the gradient by the chain rule `∂d/∂θ = Σ ∂d/∂(r,n,o,t) · ∂(r,n,o,t)/∂θ`
 //! through the closed-form support-function gradients and the surface parametrisation.
-use super::criterion::{SearchCriterion, evaluate};
-use super::optimizer::{LocalMin, minimize_box};
+use super::criterion::{SearchCriterion, evaluate, evaluate_near, exceeds};
+use super::optimizer::{LocalMin, minimize_box_screened};
 use crate::mesh::{ContactFrame, Primitive, SeededRng, Surface};
 use crate::wrench::{ContactModel, DistanceOptions};
 use crate::{GraspqError, Result};
+use nalgebra::Vector6;
 use rayon::prelude::*;
 
 /// One contact of a parametric search: the surface it lies on, its model, and its parameter
@@ -74,8 +75,14 @@ pub struct Trial {
     pub params: Vec<f64>,
     /// Value there (`d`, or `−Q`; lower is better).
     pub value: f64,
-    /// Objective evaluations.
+    /// Objective evaluations (certified distances, see [`search_distance_options`]).
     pub evaluations: usize,
+    /// Line-search points rejected without an evaluation, by a value attained near the worst
+    /// direction of the point the line search started from ([`crate::wrench::distance_exceeds`]).
+    pub screened: usize,
+    /// Gradient samples taken from a local look near that worst direction instead of an
+    /// evaluation ([`crate::wrench::local_worst_direction`]).
+    pub local_looks: usize,
     /// Accepted steps.
     pub iterations: usize,
 }
@@ -111,12 +118,17 @@ fn frames_of(contacts: &[ParamContact], x: &[f64]) -> Result<Vec<ContactFrame>> 
         .collect()
 }
 
+/// The value, its gradient in the parameters (chain rule through the surfaces' frame
+/// derivatives), and the worst direction for the line-search screen; with `near`, from a
+/// local look near that worst direction of a nearby grasp instead of the certified distance
+/// ([`evaluate_near`]; `None` for `Q`).
 fn value_and_gradient(
     contacts: &[ParamContact],
     models: &[ContactModel],
     x: &[f64],
     opts: &SearchOptions,
-) -> Option<(f64, Vec<f64>)> {
+    near: Option<&Vector6<f64>>,
+) -> Option<(f64, Vec<f64>, Option<Vector6<f64>>)> {
     let mut frames = Vec::with_capacity(contacts.len());
     let mut grads = Vec::with_capacity(contacts.len());
     let mut off = 0;
@@ -127,8 +139,11 @@ fn value_and_gradient(
         grads.push(g);
         off += k;
     }
-    let (value, sens) = evaluate(&frames, models, &opts.criterion, &opts.distance).ok()?;
-    let grad = match sens {
+    let ev = match near {
+        Some(u) => evaluate_near(&frames, models, &opts.criterion, &opts.distance, u)?,
+        None => evaluate(&frames, models, &opts.criterion, &opts.distance).ok()?,
+    };
+    let grad = match ev.sensitivities {
         Some(sens) => {
             let mut g = Vec::with_capacity(x.len());
             for (s, fg) in sens.iter().zip(&grads) {
@@ -163,7 +178,7 @@ fn value_and_gradient(
                             &opts.distance,
                         )
                         .ok()?
-                        .0;
+                        .value;
                         let fm = evaluate(
                             &frames_of(contacts, &xm).ok()?,
                             models,
@@ -171,7 +186,7 @@ fn value_and_gradient(
                             &opts.distance,
                         )
                         .ok()?
-                        .0;
+                        .value;
                         g[i] = (fp - fm) / (2.0 * h);
                     }
                 }
@@ -180,7 +195,7 @@ fn value_and_gradient(
             g
         }
     };
-    Some((value, grad))
+    Some((ev.value, grad, ev.worst_direction))
 }
 
 /// Maximises the grasp quality over the contacts' surface parameters (minimises `d`, or
@@ -272,7 +287,7 @@ pub fn optimize_parametric(
         let value = |x: &Vec<f64>| {
             frames_of(contacts, x)
                 .and_then(|fr| evaluate(&fr, &models, &opts.criterion, &opts.distance))
-                .map_or(f64::INFINITY, |v| v.0)
+                .map_or(f64::INFINITY, |v| v.value)
         };
         let mut cands: Vec<(f64, Vec<f64>)> = (1..=opts.screen * (opts.starts - 1))
             .into_par_iter()
@@ -284,7 +299,17 @@ pub fn optimize_parametric(
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
         starts.extend(cands.into_iter().take(opts.starts - 1).map(|c| c.1));
     }
-    let f = |x: &[f64]| value_and_gradient(contacts, &models, x, opts);
+    let f = |x: &[f64]| value_and_gradient(contacts, &models, x, opts, None);
+    let look = |x: &[f64], u: &Option<Vector6<f64>>| {
+        value_and_gradient(contacts, &models, x, opts, Some(u.as_ref()?))
+    };
+    let screen = |x: &[f64], u: &Option<Vector6<f64>>, threshold: f64| {
+        u.as_ref().is_some_and(|u| {
+            frames_of(contacts, x).is_ok_and(|fr| {
+                exceeds(&fr, &models, &opts.criterion, &opts.distance, u, threshold)
+            })
+        })
+    };
     let history: Vec<Trial> = starts
         .par_iter()
         .with_max_len(1) // trials differ widely in cost: one per task
@@ -295,14 +320,18 @@ pub fn optimize_parametric(
                 value,
                 start_value,
                 evaluations,
+                screened,
+                local_looks,
                 iterations,
-            } = minimize_box(f, &x0c, &lo, &hi, opts.max_iter);
+            } = minimize_box_screened(f, screen, look, &x0c, &lo, &hi, opts.max_iter);
             Trial {
                 start: x0.clone(),
                 start_value,
                 params: x,
                 value,
                 evaluations,
+                screened,
+                local_looks,
                 iterations,
             }
         })
