@@ -119,19 +119,17 @@ fn benches(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("mesh_hammer_search_trial");
     g.sample_size(10);
-    // The default search tolerance (1e-3, values polished by the KKT Newton step) against the
-    // tighter 1e-5 the search used before, as a baseline measured in the same run.
+    // The default search (the local look screens line-search points and gives gradient
+    // samples) against one that certifies every point, as a baseline measured in the same run.
     for (name, crit) in [("w1", SearchCriterion::w1()), ("wm", SearchCriterion::wm())] {
-        for (suffix, tol) in [("", None), ("_tol_1e-5", Some(1e-5))] {
-            let mut opts = SearchOptions {
+        for (suffix, look) in [("", true), ("_no_look", false)] {
+            let opts = SearchOptions {
                 criterion: crit.clone(),
                 starts: 1,
                 screen: 0,
+                local_look: look,
                 ..Default::default()
             };
-            if let Some(t) = tol {
-                opts.distance.tol = t;
-            }
             g.bench_function(format!("{name}{suffix}"), |b| {
                 b.iter(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap()))
             });
@@ -149,16 +147,19 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("mesh_hammer_9_trials_1_thread");
     g.sample_size(10);
     for (name, crit) in [("w1", SearchCriterion::w1()), ("wm", SearchCriterion::wm())] {
-        let opts = SearchOptions {
-            criterion: crit,
-            starts: 9,
-            screen: 0,
-            seed: 2009,
-            ..Default::default()
-        };
-        g.bench_function(name, |b| {
-            b.iter(|| one.install(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap())))
-        });
+        for (suffix, look) in [("", true), ("_no_look", false)] {
+            let opts = SearchOptions {
+                criterion: crit.clone(),
+                starts: 9,
+                screen: 0,
+                seed: 2009,
+                local_look: look,
+                ..Default::default()
+            };
+            g.bench_function(format!("{name}{suffix}"), |b| {
+                b.iter(|| one.install(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap())))
+            });
+        }
     }
     g.finish();
 }

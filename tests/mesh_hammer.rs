@@ -192,6 +192,24 @@ fn screened_hammer_trials_return_the_values_of_their_grasps() {
         let evals: usize = r.history.iter().map(|t| t.evaluations).sum();
         // (on these trials the look saves more evaluations than remain)
         assert!(screened + looks > evals, "{screened} + {looks} vs {evals}");
+        // without the look every point is certified
+        let plain = optimize_parametric(
+            &h,
+            &initial(),
+            &SearchOptions {
+                local_look: false,
+                ..opts
+            },
+        )
+        .unwrap();
+        assert!(
+            plain
+                .history
+                .iter()
+                .all(|t| t.screened == 0 && t.local_looks == 0)
+        );
+        let plain_evals: usize = plain.history.iter().map(|t| t.evaluations).sum();
+        assert!(plain_evals > evals, "{plain_evals} vs {evals}");
     }
 }
 

@@ -37,6 +37,11 @@ pub struct SearchOptions {
     pub screen: usize,
     /// Options of the distance maximiser.
     pub distance: DistanceOptions,
+    /// Let the local look near the last worst direction reject line-search points and give
+    /// gradient samples, so that only the other points get a certified evaluation
+    /// ([`super::optimizer`]; default). `false` certifies every point (~2.8× the time of a
+    /// `W_c^M` hammer trial), e.g. as a baseline.
+    pub local_look: bool,
 }
 
 impl Default for SearchOptions {
@@ -48,6 +53,7 @@ impl Default for SearchOptions {
             max_iter: 40,
             screen: 16,
             distance: search_distance_options(),
+            local_look: true,
         }
     }
 }
@@ -301,14 +307,16 @@ pub fn optimize_parametric(
     }
     let f = |x: &[f64]| value_and_gradient(contacts, &models, x, opts, None);
     let look = |x: &[f64], u: &Option<Vector6<f64>>| {
-        value_and_gradient(contacts, &models, x, opts, Some(u.as_ref()?))
+        let u = u.as_ref().filter(|_| opts.local_look)?;
+        value_and_gradient(contacts, &models, x, opts, Some(u))
     };
     let screen = |x: &[f64], u: &Option<Vector6<f64>>, threshold: f64| {
-        u.as_ref().is_some_and(|u| {
-            frames_of(contacts, x).is_ok_and(|fr| {
-                exceeds(&fr, &models, &opts.criterion, &opts.distance, u, threshold)
+        opts.local_look
+            && u.as_ref().is_some_and(|u| {
+                frames_of(contacts, x).is_ok_and(|fr| {
+                    exceeds(&fr, &models, &opts.criterion, &opts.distance, u, threshold)
+                })
             })
-        })
     };
     let history: Vec<Trial> = starts
         .par_iter()
