@@ -111,3 +111,33 @@ fn search_improves_on_the_cuboid() {
         .fold(f64::INFINITY, f64::min);
     assert!(value <= best_start);
 }
+
+#[test]
+fn demo_zq_hammer_searches_both_criteria_to_the_certified_grid_optimum() {
+    let dir = scratch("demo-hammer");
+    let out = ok(graspq()
+        .args(["demo", "--only", "zq_hammer", "--out"])
+        .arg(&dir));
+    // `d(W_c^1)  paper  graspq  α4=… β4=… α5=… β5=…  16 trials, … s/trial`
+    for (name, paper, grid) in [
+        ("d(W_c^1)", -3.0704, -1.18408),
+        ("d(W_c^M)", -8.6342, -2.33888),
+    ] {
+        let row = out
+            .lines()
+            .find(|l| l.trim_start().starts_with(name))
+            .unwrap_or_else(|| panic!("no row {name:?} in\n{out}"));
+        let w: Vec<&str> = row.split_whitespace().collect();
+        let (p, d): (f64, f64) = (w[1].parse().unwrap(), w[2].parse().unwrap());
+        assert_eq!(p, paper, "{row}");
+        // the search reaches the 9⁴ grid's certified optimum (printed to 4 decimals), at the
+        // grid's corner α4 = α5 = 40, β4 = 0, β5 = π
+        assert!(d <= grid + 5e-5 && d > paper, "{row}");
+        assert_eq!(
+            &w[3..7],
+            ["α4=40.0", "β4=0.000", "α5=40.0", "β5=3.142"],
+            "{row}"
+        );
+        assert!(row.contains("16 trials"), "{row}");
+    }
+}

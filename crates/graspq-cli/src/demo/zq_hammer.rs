@@ -54,11 +54,10 @@ pub fn run(_out: &Path) -> Result<(), String> {
         &r1,
         t.elapsed().as_secs_f64(),
     );
+    // W_c^M from the W_c^1 optimum (the paper found the same grasp optimal for both) and 15
+    // screened random starts of its own
     let wm = SearchOptions {
         criterion: SearchCriterion::wm(),
-        starts: 1,
-        screen: 0,
-        max_iter: 8,
         ..w1
     };
     let t = std::time::Instant::now();
