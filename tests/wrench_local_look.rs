@@ -151,3 +151,31 @@ fn the_look_finds_the_worst_direction_of_a_nearby_grasp() {
         "close on {close} of {pcwf_cases} PCwF grasps"
     );
 }
+
+#[test]
+fn a_hint_that_is_not_a_unit_direction_is_normalised_or_ignored() {
+    // `q(0) = 0` is not a value on the sphere: a zero hint must never claim `d > −1`.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let (g, _) = grasp_pair(&mut rng, 4, ContactModel::Pcwf { mu: 0.5 }, 0.0);
+    let d = g.distance(Criterion::W1);
+    assert!(d.force_closure, "{d:?}");
+    let cols = g.columns();
+    for bad in [[0.0; 6], [f64::NAN; 6], [1e-300; 6]] {
+        assert!(!distance_exceeds(
+            cols,
+            Criterion::W1,
+            Cone::Exact,
+            &bad,
+            -1e9
+        ));
+        let (_, q) = local_worst_direction(cols, Criterion::W1, Cone::Exact, &bad);
+        assert_eq!(q, f64::NEG_INFINITY);
+    }
+    // a scaled hint looks exactly as its unit direction does
+    let u: [f64; 6] = d.u.into();
+    let twice = u.map(|x| 2.0 * x);
+    assert_eq!(
+        local_worst_direction(cols, Criterion::W1, Cone::Exact, &twice),
+        local_worst_direction(cols, Criterion::W1, Cone::Exact, &u)
+    );
+}

@@ -142,6 +142,9 @@ pub fn evaluate_near(
     };
     let grasp = SpatialGrasp::new(contacts_of(frames, models).ok()?, *frame).ok()?;
     let (v, q) = local_worst_direction(grasp.columns(), *criterion, opts.cone, &(*u).into());
+    if !q.is_finite() {
+        return None;
+    }
     let v = Vector6::from(v);
     let (_, sens) = objective_sensitivity(frames, models, frame, *criterion, &v).ok()?;
     Some(Evaluation {

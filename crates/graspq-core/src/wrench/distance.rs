@@ -23,7 +23,7 @@ use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
-use super::linalg::scale;
+use super::linalg::{norm, scale};
 use super::nearest_point::{Nearest, nearest_point};
 use super::polish::polish;
 use super::ray_exit::ray_exit_normal;
@@ -119,6 +119,13 @@ fn local_look<const D: usize>(
     u: &[f64; D],
     mut visit: impl FnMut(&[f64; D], f64) -> bool,
 ) {
+    // Values count only at unit directions (`q(0) = 0` is no value on the sphere): a hint that
+    // is not one (e.g. the zero direction of a flat set) is normalised, or gives no look.
+    let len = norm(u);
+    if !(len.is_finite() && len > 1e-6) {
+        return;
+    }
+    let u = &scale(1.0 / len, u);
     let q0 = set.q(u);
     if visit(u, q0) || q0.is_nan() || q0 >= 0.0 {
         return;
