@@ -112,6 +112,9 @@ def test_hammer_search_from_python():
         assert t["evaluations"] >= 1 and t["value"] <= t["start_value"]
         assert t["screened"] >= 0 and t["local_looks"] >= 0
     assert sum(t["screened"] + t["local_looks"] for t in r["history"]) > 0
+    plain = gq.optimize_grasp([s1, s2, s3, s4, s4], kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15, local_look=False)
+    assert all(t["screened"] == 0 and t["local_looks"] == 0 for t in plain["history"])
+    assert plain["value"] < -0.26
     again = gq.optimize_grasp([s1, s2, s3, s4, s4], kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
     np.testing.assert_array_equal(r["params"], again["params"])
 

@@ -559,8 +559,10 @@ fn criterion_of(
 /// of `history` is `{"start", "start_value", "params", "value", "evaluations", "screened",
 /// "local_looks"}`: certified evaluations, line-search points rejected without one, and
 /// gradient samples taken from a local look (parametric searches; 0 on meshes).
+/// `local_look=False` certifies every point a parametric search evaluates (slower; e.g. as a
+/// baseline).
 #[pyfunction]
-#[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0))]
+#[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=true))]
 #[allow(clippy::too_many_arguments)]
 fn optimize_grasp<'py>(
     py_: Python<'py>,
@@ -576,6 +578,7 @@ fn optimize_grasp<'py>(
     max_iter: usize,
     kn: f64,
     kt: f64,
+    local_look: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let models = contact_types
         .iter()
@@ -662,6 +665,7 @@ fn optimize_grasp<'py>(
             starts,
             seed,
             max_iter,
+            local_look,
             ..Default::default()
         };
         py(py_.detach(|| gs::optimize_parametric(&contacts, &x0, &opts)))?

@@ -352,4 +352,5 @@ def optimize_grasp(
     max_iter: int = 40,
     kn: float = 1.0,
     kt: float = 1.0,
+    local_look: bool = True,
 ) -> dict[str, Any]: ...
