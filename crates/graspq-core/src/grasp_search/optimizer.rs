@@ -18,9 +18,10 @@
 //!   the resolution [`EPS_MIN`]. BFGS resumes after each sampling step with the approximation
 //!   it had.
 //!
-//! On the ZQ hammer (64 seeded starts, no start screening) this reached the best known `W_c^1` and
-//! `W_c^M` optima from 10 and 18 starts with 165 evaluations per start; the projected gradient
-//! method with Barzilai–Borwein steps it replaced reached them from none, with 266.
+//! On the ZQ hammer (64 seeded starts, no start screening) this reached the best known
+//! `W_c^1` and `W_c^M` optima from 10 and 18 starts with 165 evaluations per start (every one
+//! certified, before the screen below); the projected gradient method with Barzilai–Borwein
+//! steps it replaced reached them from none, with 266.
 //!
 //! Most of the evaluations of these two methods need no certified value, and
 //! [`minimize_box_screened`] lets the caller skip them:
