@@ -154,7 +154,7 @@ fn the_look_finds_the_worst_direction_of_a_nearby_grasp() {
 
 #[test]
 fn a_hint_that_is_not_a_unit_direction_is_normalised_or_ignored() {
-    // `q(0) = 0` is not a value on the sphere: a zero hint must never claim `d > −1`.
+    // `q(0) = 0` is not a value on the sphere: a zero hint must never claim `d > −1e9`.
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
     let (g, _) = grasp_pair(&mut rng, 4, ContactModel::Pcwf { mu: 0.5 }, 0.0);
     let d = g.distance(Criterion::W1);

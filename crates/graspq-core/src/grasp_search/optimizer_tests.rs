@@ -34,18 +34,21 @@ fn follows_a_nonsmooth_diagonal_valley() {
     assert!(r.value < 1e-3, "{r:?}");
 }
 
+/// Lewis & Overton's (2013) nonsmooth Rosenbrock function `8|x² − y| + (1 − x)²` and its
+/// gradient: the minimum (1, 1) lies at the end of a curved V-shaped ridge, where gradient
+/// steps zig-zag across the kink.
+fn rosenbrock(x: &[f64]) -> (f64, Vec<f64>) {
+    let k = x[0] * x[0] - x[1];
+    let s = if k >= 0.0 { 1.0 } else { -1.0 };
+    (
+        8.0 * k.abs() + (1.0 - x[0]).powi(2),
+        vec![16.0 * s * x[0] - 2.0 * (1.0 - x[0]), -8.0 * s],
+    )
+}
+
 #[test]
 fn walks_down_the_nonsmooth_rosenbrock_ridge() {
-    // Lewis & Overton's (2013) example f = 8|x² − y| + (1 − x)²: the minimum (1, 1) lies at
-    // the end of a curved V-shaped ridge, where gradient steps zig-zag across the kink.
-    let f = |x: &[f64]| {
-        let k = x[0] * x[0] - x[1];
-        let s = if k >= 0.0 { 1.0 } else { -1.0 };
-        Some((
-            8.0 * k.abs() + (1.0 - x[0]).powi(2),
-            vec![16.0 * s * x[0] - 2.0 * (1.0 - x[0]), -8.0 * s],
-        ))
-    };
+    let f = |x: &[f64]| Some(rosenbrock(x));
     let r = minimize_box(f, &[-1.0, 1.5], &[-2.0, -2.0], &[2.0, 2.0], 200);
     assert!(r.value < 1e-6, "{r:?}");
     assert!(
@@ -92,16 +95,6 @@ fn undefined_start_returns_infinity_without_moving() {
         (f64::INFINITY, f64::INFINITY, 1)
     );
     assert_eq!(r.x, vec![0.5]);
-}
-
-/// Lewis & Overton's nonsmooth Rosenbrock function with its gradient.
-fn rosenbrock(x: &[f64]) -> (f64, Vec<f64>) {
-    let k = x[0] * x[0] - x[1];
-    let s = if k >= 0.0 { 1.0 } else { -1.0 };
-    (
-        8.0 * k.abs() + (1.0 - x[0]).powi(2),
-        vec![16.0 * s * x[0] - 2.0 * (1.0 - x[0]), -8.0 * s],
-    )
 }
 
 #[test]
