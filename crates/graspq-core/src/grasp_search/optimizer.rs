@@ -115,7 +115,7 @@ struct Oracle<'a, H> {
     /// hint's point (not certified: a lower bound of the value); `None` when it has none.
     near: &'a dyn Fn(&[f64], &H) -> Valued<H>,
     evaluations: usize,
-    looks: usize,
+    local_looks: usize,
     screened: usize,
 }
 
@@ -130,7 +130,7 @@ impl<H> Oracle<'_, H> {
     /// a full evaluation.
     fn sample(&mut self, s: Vec<f64>, hint: &H) -> Option<Vec<f64>> {
         if let Some((_, g, _)) = (self.near)(&s, hint) {
-            self.looks += 1;
+            self.local_looks += 1;
             return Some(g);
         }
         self.eval(s).map(|q| q.g)
@@ -151,7 +151,7 @@ impl<H> Oracle<'_, H> {
 /// cut at `t_max` (where `d` meets the box): bisection and doubling on the bracket of steps that
 /// satisfy the sufficient-decrease but not yet the curvature condition. Returns the point
 /// reached, or `None` when no step gave a sufficient decrease.
-fn weak_wolfe<H: Clone>(
+fn weak_wolfe<H>(
     oracle: &mut Oracle<'_, H>,
     p: &Point<H>,
     d: &[f64],
@@ -220,10 +220,12 @@ where
     )
 }
 
-/// [`minimize_box`] with a screen for line-search points (module docs): `f` returns a hint with
-/// its value and gradient (e.g. the worst direction of a distance), and `exceeds(x, hint, t)`
-/// says whether the objective attains a value above `t` at `x`, given the hint of an evaluated
-/// point nearby. It must never say so wrongly (it may say `false` whenever it cannot tell).
+/// [`minimize_box`] with a screen for line-search points and a local look for gradient samples
+/// (module docs). `f` returns a hint with its value and gradient (e.g. the worst direction of a
+/// distance); `exceeds(x, hint, t)` says whether the objective attains a value above `t` at `x`,
+/// given the hint of an evaluated point nearby, and must never say so wrongly (it may say
+/// `false` whenever it cannot tell); `near(x, hint)` gives a value attained at `x` with its
+/// gradient from a look near the hint's point, or `None` to have `x` evaluated instead.
 pub fn minimize_box_screened<H, F, X, N>(
     f: F,
     exceeds: X,
@@ -234,7 +236,6 @@ pub fn minimize_box_screened<H, F, X, N>(
     max_iter: usize,
 ) -> LocalMin
 where
-    H: Clone,
     F: Fn(&[f64]) -> Option<(f64, Vec<f64>, H)>,
     X: Fn(&[f64], &H, f64) -> bool,
     N: Fn(&[f64], &H) -> Option<(f64, Vec<f64>, H)>,
@@ -282,7 +283,7 @@ where
         exceeds: &screen,
         near: &look,
         evaluations: 0,
-        looks: 0,
+        local_looks: 0,
         screened: 0,
     };
     let s0: Vec<f64> = (0..n)
@@ -399,7 +400,7 @@ where
         start_value: f0,
         evaluations: oracle.evaluations,
         screened: oracle.screened,
-        local_looks: oracle.looks,
+        local_looks: oracle.local_looks,
         iterations,
     }
 }

@@ -39,8 +39,8 @@ pub struct SearchOptions {
     pub distance: DistanceOptions,
     /// Let the local look near the last worst direction reject line-search points and give
     /// gradient samples, so that only the other points get a certified evaluation
-    /// ([`super::optimizer`]; default). `false` certifies every point (~2.8× the time of a
-    /// `W_c^M` hammer trial), e.g. as a baseline.
+    /// ([`super::optimizer`]; default). `false` certifies every point, e.g. as a baseline (a
+    /// `W_c^M` hammer trial then takes about 2.8× as long).
     pub local_look: bool,
 }
 

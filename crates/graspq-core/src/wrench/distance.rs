@@ -192,8 +192,8 @@ pub fn local_worst_direction<const D: usize>(
 }
 
 /// Advancement steps per ray of a local look. On the ZQ hammer's line searches one step (one
-/// GJK solve from the supporting hyperplane of `u`) rejects nearly as many points as six, at
-/// a fifth of the cost of four.
+/// GJK solve from the supporting hyperplane of `u`) rejects nearly as many points as four (a
+/// `W_c^M` trial kept 85 evaluations instead of 77) at 40% of the cost per look.
 const RAY_STEPS: usize = 1;
 
 /// `d(0, W)` for the contacts' columns (the core of every public distance call).
