@@ -94,7 +94,6 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// A point of the search (unit-box coordinates) with its value, gradient and the caller's hint
 /// for screening points near it.
-#[derive(Clone)]
 struct Point<H> {
     s: Vec<f64>,
     f: f64,
@@ -105,15 +104,18 @@ struct Point<H> {
 /// A value, its gradient and the caller's hint.
 type Valued<H> = Option<(f64, Vec<f64>, H)>;
 
+/// A gradient from a local look near a hint's point.
+type Look<'a, H> = &'a dyn Fn(&[f64], &H) -> Option<Vec<f64>>;
+
 /// The evaluations and screens of one search, in unit-box coordinates.
 struct Oracle<'a, H> {
     eval: &'a dyn Fn(&[f64]) -> Valued<H>,
     /// `exceeds(s, hint, t)`: whether a value attained at `s` is above `t` (the hint comes from
     /// an evaluated point nearby); `false` when it cannot tell.
     exceeds: &'a dyn Fn(&[f64], &H, f64) -> bool,
-    /// `near(s, hint)`: a value attained at `s` and its gradient, from a local look near the
-    /// hint's point (not certified: a lower bound of the value); `None` when it has none.
-    near: &'a dyn Fn(&[f64], &H) -> Valued<H>,
+    /// `near(s, hint)`: a gradient at `s` from a local look near the hint's point (that of
+    /// the local maximum found, not certified); `None` when it has none.
+    near: Look<'a, H>,
     evaluations: usize,
     local_looks: usize,
     screened: usize,
@@ -129,7 +131,7 @@ impl<H> Oracle<'_, H> {
     /// A gradient sample at `s`: from a local look near `hint` where the caller has one, else
     /// a full evaluation.
     fn sample(&mut self, s: Vec<f64>, hint: &H) -> Option<Vec<f64>> {
-        if let Some((_, g, _)) = (self.near)(&s, hint) {
+        if let Some(g) = (self.near)(&s, hint) {
             self.local_looks += 1;
             return Some(g);
         }
@@ -224,8 +226,8 @@ where
 /// (module docs). `f` returns a hint with its value and gradient (e.g. the worst direction of a
 /// distance); `exceeds(x, hint, t)` says whether the objective attains a value above `t` at `x`,
 /// given the hint of an evaluated point nearby, and must never say so wrongly (it may say
-/// `false` whenever it cannot tell); `near(x, hint)` gives a value attained at `x` with its
-/// gradient from a look near the hint's point, or `None` to have `x` evaluated instead.
+/// `false` whenever it cannot tell); `near(x, hint)` gives a gradient at `x` from a look near
+/// the hint's point, or `None` to have `x` evaluated instead.
 pub fn minimize_box_screened<H, F, X, N>(
     f: F,
     exceeds: X,
@@ -236,9 +238,9 @@ pub fn minimize_box_screened<H, F, X, N>(
     max_iter: usize,
 ) -> LocalMin
 where
-    F: Fn(&[f64]) -> Option<(f64, Vec<f64>, H)>,
+    F: Fn(&[f64]) -> Valued<H>,
     X: Fn(&[f64], &H, f64) -> bool,
-    N: Fn(&[f64], &H) -> Option<(f64, Vec<f64>, H)>,
+    N: Fn(&[f64], &H) -> Option<Vec<f64>>,
 {
     let n = x0.len();
     let scale: Vec<f64> = (0..n).map(|i| hi[i] - lo[i]).collect();
@@ -266,7 +268,7 @@ where
             })
             .collect()
     };
-    let eval = |s: &[f64]| -> Option<(f64, Vec<f64>, H)> {
+    let eval = |s: &[f64]| -> Valued<H> {
         let (v, g, hint) = f(&to_x(s))?;
         if !v.is_finite() {
             return None;
@@ -274,10 +276,7 @@ where
         Some((v, scaled(&g), hint))
     };
     let screen = |s: &[f64], hint: &H, t: f64| exceeds(&to_x(s), hint, t);
-    let look = |s: &[f64], hint: &H| -> Option<(f64, Vec<f64>, H)> {
-        let (v, g, h) = near(&to_x(s), hint)?;
-        v.is_finite().then(|| (v, scaled(&g), h))
-    };
+    let look = |s: &[f64], hint: &H| near(&to_x(s), hint).map(|g| scaled(&g));
     let mut oracle = Oracle {
         eval: &eval,
         exceeds: &screen,

@@ -151,7 +151,7 @@ fn gradient_samples_come_from_the_local_look_and_values_from_evaluations() {
     let looked = minimize_box_screened(
         eval,
         none,
-        |x: &[f64], _: &()| eval(x),
+        |x: &[f64], _: &()| Some(rosenbrock(x).1),
         &[-1.0, 1.5],
         &[-2.0; 2],
         &[2.0; 2],
@@ -163,13 +163,11 @@ fn gradient_samples_come_from_the_local_look_and_values_from_evaluations() {
     );
     assert!(looked.local_looks > 0, "{looked:?}");
     assert_eq!(looked.evaluations + looked.local_looks, base.evaluations);
-    // A look that lies (a gradient pointing uphill, a value far too low) cannot make the
-    // search return a value that was not evaluated, nor one above the start's.
-    let liar = |x: &[f64], _: &()| {
-        let (_, g) = rosenbrock(x);
-        Some((-1e9, g.iter().map(|v| -v).collect(), ()))
-    };
+    // A look that lies (every gradient pointing uphill) cannot make the search return a value
+    // that was not evaluated, nor one above the start's.
+    let liar = |x: &[f64], _: &()| Some(rosenbrock(x).1.iter().map(|v| -v).collect());
     let r = minimize_box_screened(eval, none, liar, &[-1.0, 1.5], &[-2.0; 2], &[2.0; 2], 200);
+    assert!(r.local_looks > 0, "{r:?}");
     assert_eq!(r.value, rosenbrock(&r.x).0);
     assert!(r.value <= r.start_value);
 }

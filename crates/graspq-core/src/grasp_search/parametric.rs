@@ -308,7 +308,7 @@ pub fn optimize_parametric(
     let f = |x: &[f64]| value_and_gradient(contacts, &models, x, opts, None);
     let look = |x: &[f64], u: &Option<Vector6<f64>>| {
         let u = u.as_ref().filter(|_| opts.local_look)?;
-        value_and_gradient(contacts, &models, x, opts, Some(u))
+        value_and_gradient(contacts, &models, x, opts, Some(u)).map(|(_, g, _)| g)
     };
     let screen = |x: &[f64], u: &Option<Vector6<f64>>, threshold: f64| {
         opts.local_look
