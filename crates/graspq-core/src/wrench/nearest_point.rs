@@ -159,7 +159,9 @@ pub fn nearest_point<const D: usize, S: SupportMap<D>>(
             best = (lower, scale(1.0 / nx, &x));
         }
         let gap = nx - best.0;
-        let done = gap <= tol * nx || gap <= eps;
+        // Relative to the attained lower bound (the reported `d`), so that `converged` means
+        // `upper − d ≤ tol·d`; `eps` stops a search that rounding no longer lets narrow.
+        let done = gap <= tol * best.0.max(0.0) || gap <= eps;
         if done || it >= max_iter {
             return Nearest::Separated {
                 u: best.1,
@@ -190,17 +192,35 @@ pub fn nearest_point<const D: usize, S: SupportMap<D>>(
                 x = y;
                 break;
             }
-            let mut theta = 1.0f64;
-            let mut drop = 0;
+            // The step towards the affine minimum stops where the first weight reaches zero;
+            // that point leaves the corral. (A weight that is already zero — the point just
+            // added — leaves at once; one whose affine weight is exactly zero leaves at the
+            // full step. Picking the first point instead, as a `t < 1` test alone would at
+            // `t = 1`, dropped a point the minimum needed: GJK then cycled, 1000 iterations on
+            // a grasp whose origin is the midpoint of two antipodal wrenches.)
+            let mut step: Option<(f64, usize)> = None;
             for j in 0..corral.len() {
                 if mu[j] <= 0.0 {
-                    let t = lam[j] / (lam[j] - mu[j]);
-                    if t < theta {
-                        theta = t;
-                        drop = j;
+                    let t = if lam[j] > 0.0 {
+                        lam[j] / (lam[j] - mu[j])
+                    } else {
+                        0.0
+                    };
+                    if step.is_none_or(|(s, _)| t < s) {
+                        step = Some((t, j));
                     }
                 }
             }
+            let Some((theta, drop)) = step.map(|(t, j)| (t.min(1.0), j)) else {
+                // NaN weights (no finite affine minimum): stop with the bounds so far
+                return Nearest::Separated {
+                    u: best.1,
+                    lower: best.0,
+                    upper: nx,
+                    converged: false,
+                    iterations: it,
+                };
+            };
             for j in 0..corral.len() {
                 lam[j] = (1.0 - theta) * lam[j] + theta * mu[j];
             }
