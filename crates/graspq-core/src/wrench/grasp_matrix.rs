@@ -68,11 +68,45 @@ impl<const D: usize> ContactColumns<D> {
     }
 
     /// An upper bound of `‖x‖` over the primitive wrench set `W_i` (used for tolerances).
+    /// Computed without squaring the entries, so it neither overflows nor underflows where
+    /// the entries themselves are representable.
     pub fn radius(&self) -> f64 {
-        let n = |v: &[f64; D]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let m = self.model;
-        n(&self.a) + m.mu() * (n(&self.b) + n(&self.c)) + m.mu_s() * n(&self.s)
+        safe_norm(&self.a)
+            + m.mu() * (safe_norm(&self.b) + safe_norm(&self.c))
+            + m.mu_s() * safe_norm(&self.s)
     }
+
+    /// A cheap upper bound of the largest entry of any point of `W_i`, with no squares:
+    /// `‖a‖∞ + μ(‖b‖∞ + ‖c‖∞) + μ_s‖s‖∞`. Used to normalise a wrench set before the
+    /// geometric algorithms run (see [`super::distance`]).
+    pub fn extent(&self) -> f64 {
+        let inf = |v: &[f64; D]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let m = self.model;
+        inf(&self.a) + m.mu() * (inf(&self.b) + inf(&self.c)) + m.mu_s() * inf(&self.s)
+    }
+
+    /// The columns of the primitive set `f·W_i` (every column times `f`; the friction
+    /// coefficients, which are ratios, stay). With `f` a power of two this is exact.
+    pub fn scaled(&self, f: f64) -> Self {
+        let s = |v: &[f64; D]| v.map(|x| x * f);
+        ContactColumns {
+            a: s(&self.a),
+            b: s(&self.b),
+            c: s(&self.c),
+            s: s(&self.s),
+            model: self.model,
+        }
+    }
+}
+
+/// `‖v‖` scaled by the largest entry, so that no square overflows or underflows.
+pub(crate) fn safe_norm<const D: usize>(v: &[f64; D]) -> f64 {
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * v.iter().map(|x| (x / m) * (x / m)).sum::<f64>().sqrt()
 }
 
 fn check_classic(length: f64, origin: &[f64]) -> Result<()> {
@@ -103,14 +137,21 @@ fn check_classic(length: f64, origin: &[f64]) -> Result<()> {
     Ok(())
 }
 
-fn degenerate_r(r: f64, max_r: f64) -> bool {
-    r == 0.0 || r <= 1e-14 * max_r
+/// `‖v‖` of a short nalgebra vector without overflow or underflow (see [`safe_norm`]).
+fn vec_norm<const N: usize>(v: &SVector<f64, N>) -> f64 {
+    let a: [f64; N] = (*v).into();
+    safe_norm(&a)
 }
 
 /// The torque origin, the force scale and the torque divisor of `frame` for contacts at
 /// `points`: invariant form `(r0, R, 1)` (ZQ eqs. 31, 32) or classic form `(o, 1, L)` (eqs. 5–7).
 /// Shared by the spatial and planar grasps. Errors: `R = 0` (all points coincide) in the
 /// invariant form, a bad `o`/`L` in the classic form.
+///
+/// The centroid is taken as `r_1 + mean(r_i − r_1)`, so its rounding error is that of the
+/// differences, not of the absolute positions: a grasp a long way from the origin (a
+/// translation by 1e16 of a small object) keeps its geometry as far as its coordinates do, and
+/// `R = 0` only when every point is the same number.
 pub(crate) fn frame_scales<const N: usize>(
     points: &[SVector<f64, N>],
     frame: TorqueFrame<SVector<f64, N>>,
@@ -118,10 +159,13 @@ pub(crate) fn frame_scales<const N: usize>(
     match frame {
         TorqueFrame::Invariant => {
             let m = points.len() as f64;
-            let r0 = points.iter().fold(SVector::zeros(), |s, p| s + p) / m; // eq. 31
-            let r = points.iter().map(|p| (p - r0).norm()).sum::<f64>() / m; // eq. 32
-            let max_r = points.iter().map(|p| p.norm()).fold(0.0, f64::max);
-            if degenerate_r(r, max_r) {
+            let p1 = points[0];
+            let mean_diff = points
+                .iter()
+                .fold(SVector::zeros(), |s, p| s + (p - p1) / m);
+            let r0 = p1 + mean_diff; // eq. 31
+            let r = points.iter().map(|p| vec_norm(&(p - r0))).sum::<f64>() / m; // eq. 32
+            if points.iter().all(|p| *p == p1) || r == 0.0 {
                 return Err(GraspqError::Degenerate {
                     item: "contacts".into(),
                     reason: format!(
@@ -131,6 +175,14 @@ pub(crate) fn frame_scales<const N: usize>(
                     ),
                 });
             }
+            if !r.is_finite() {
+                return Err(GraspqError::OutOfRange {
+                    item: "points".into(),
+                    index: 0,
+                    requirement: "a spread whose mean distance R (eq. 32) is finite".into(),
+                    value: r,
+                });
+            }
             Ok((r0, r, 1.0))
         }
         TorqueFrame::Classic { origin, length } => {
@@ -138,6 +190,25 @@ pub(crate) fn frame_scales<const N: usize>(
             Ok((origin, 1.0, length))
         }
     }
+}
+
+/// Checks that every contact's wrench set is representable: the columns and their extent
+/// (columns times `μ`, `μ_s`) finite. Contacts far beyond the torque origin, or friction
+/// coefficients near `f64::MAX`, would otherwise give infinite wrenches and a NaN distance.
+fn check_columns<const D: usize>(cols: &[ContactColumns<D>]) -> Result<()> {
+    for (i, c) in cols.iter().enumerate() {
+        let e = c.extent();
+        if !e.is_finite() {
+            return Err(GraspqError::OutOfRange {
+                item: "contacts".into(),
+                index: i,
+                requirement: "wrenches (force scale, torque arm, mu, mu_s) whose product is finite"
+                    .into(),
+                value: e,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A grasp of a 3-D object: its contacts and their maps `G_i` into the 6-D wrench space.
@@ -182,7 +253,8 @@ impl SpatialGrasp {
                     model: c.model,
                 }
             })
-            .collect();
+            .collect::<Vec<_>>();
+        check_columns(&columns)?;
         Ok(SpatialGrasp {
             contacts,
             frame,
@@ -292,7 +364,8 @@ impl PlanarGrasp {
                     },
                 }
             })
-            .collect();
+            .collect::<Vec<_>>();
+        check_columns(&columns)?;
         Ok(PlanarGrasp {
             contacts,
             frame,
