@@ -40,6 +40,11 @@ impl std::str::FromStr for Criterion {
     }
 }
 
+/// Relative size of "zero" in a wrench set (see [`WrenchSet::zero`]): far above rounding
+/// (~1e-16 of the set's radius, a few ulps more after a hull's solves), far below any grasp
+/// quality that means something.
+pub const ZERO: f64 = 1e-12;
+
 /// Largest `m` accepted by [`q_wm_enumerated`] (`2^20 − 1` ≈ 10⁶ subsets).
 pub const MAX_ENUMERATION_CONTACTS: usize = 20;
 
@@ -240,6 +245,14 @@ impl<const D: usize> WrenchSet<'_, D> {
             Criterion::W1 => r.fold(0.0, f64::max),
             Criterion::WM => r.sum(),
         }
+    }
+
+    /// The size below which a support value or a width of this set counts as zero:
+    /// [`ZERO`] times [`WrenchSet::radius`]. A grasp whose origin lies on the boundary of `W`
+    /// (`d = 0`) computes to `|d|` of order 1e-16 of the radius in one frame and 1e-15 in
+    /// another; every such value is reported as exactly zero (see [`super::distance`]).
+    pub fn zero(&self) -> f64 {
+        ZERO * self.radius()
     }
 }
 

@@ -196,8 +196,66 @@ pub fn local_worst_direction<const D: usize>(
 /// `W_c^M` trial kept 85 evaluations instead of 77) at 40% of the cost per look.
 const RAY_STEPS: usize = 1;
 
+/// `2^k` nearest `x > 0` (and its inverse), clamped to the normal range: multiplying by it is
+/// exact, so a set and its normalised copy have the same shape to the last bit.
+fn power_of_two(x: f64) -> (f64, f64) {
+    if !(x.is_finite() && x > 0.0) {
+        return (1.0, 1.0);
+    }
+    let k = (x.log2().round() as i64).clamp(-1000, 1000);
+    let pow = |k: i64| f64::from_bits(((1023 + k) as u64) << 52);
+    (pow(k), pow(-k))
+}
+
 /// `d(0, W)` for the contacts' columns (the core of every public distance call).
+///
+/// The wrench set is first scaled by a power of two so that its extent is about one: `d` is
+/// homogeneous of degree one in `W` (ZQ Theorem 1's `G' = λG`), the scaling is exact, and
+/// every tolerance below is then relative to the set's size. Lengths of 1e±100, friction
+/// coefficients of 1e13 and torsion coefficients of 1e6 give the same digits as unit ones.
 pub fn distance_of<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Distance<D> {
+    let extent = cols.iter().map(|c| c.extent()).fold(0.0, f64::max);
+    let (size, inv) = power_of_two(extent);
+    let unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.scaled(inv)).collect();
+    let mut r = unit_distance(&unit, criterion, opts);
+    r.d *= size;
+    r.bound *= size;
+    r
+}
+
+/// The answer from a certified interval `[d, bound]` attained at `u` (ZQ eq. 8's three cases):
+/// values within the set's zero of the origin are the boundary case `d = 0` (not force
+/// closure, whatever the rounding in this frame); `force_closure ⇔ d < 0`; `certified` only
+/// when `bound − d ≤ tol·|d|`.
+fn answer<const D: usize>(
+    d: f64,
+    bound: f64,
+    u: [f64; D],
+    zero: f64,
+    tol: f64,
+    iterations: usize,
+) -> Distance<D> {
+    let (d, bound) = if d >= -zero && bound <= zero {
+        (0.0, 0.0)
+    } else {
+        (d, bound.max(d))
+    };
+    Distance {
+        d,
+        u: SVector::from(u),
+        force_closure: d < 0.0,
+        bound,
+        certified: bound - d <= tol * d.abs(),
+        iterations,
+    }
+}
+
+/// [`distance_of`] on a wrench set of extent about one.
+fn unit_distance<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     opts: &DistanceOptions,
@@ -210,92 +268,87 @@ pub fn distance_of<const D: usize>(
     // The convex (separated) case is cheap, so it is always solved to the default width: the
     // value does not depend on a loose `tol` there either.
     let gjk_tol = opts.tol.min(DistanceOptions::default().tol);
-    match nearest_point(&set1, gjk_tol, opts.max_iter) {
+    let (corral, iterations) = match nearest_point(&set1, gjk_tol, opts.max_iter) {
         Nearest::Separated {
             u,
             lower,
             upper,
+            iterations,
+            ..
+        } => return answer(lower, upper, u, set1.zero(), opts.tol, iterations),
+        Nearest::Inside { corral, iterations } => (corral, iterations),
+    };
+    let set = WrenchSet {
+        cols,
+        criterion,
+        cone: opts.cone,
+    };
+    let zero = set.zero();
+    match inscribed_radius(&set, &corral, opts.tol, opts.max_iter) {
+        Inscribed::Radius {
+            lower,
+            upper,
+            nu,
             converged,
-            iterations,
-        } => Distance {
-            d: lower,
-            u: SVector::from(u),
-            force_closure: false,
-            bound: upper.max(lower),
-            certified: converged,
-            iterations,
-        },
-        Nearest::Inside { corral, iterations } => {
-            let set = WrenchSet {
-                cols,
-                criterion,
-                cone: opts.cone,
-            };
-            match inscribed_radius(&set, &corral, opts.tol, opts.max_iter) {
-                Inscribed::Radius {
-                    lower,
-                    upper,
-                    nu,
-                    converged,
-                    iterations: it2,
-                } => {
-                    // The best attained `(ν, h_W(ν))`; each refinement below only replaces it
-                    // when it is lower.
-                    let mut best = (nu, upper);
-                    let keep = |best: &mut ([f64; D], f64), n: [f64; D], h: f64| {
-                        if h < best.1 {
-                            *best = (n, h);
-                        }
-                    };
-                    let gap = (upper - lower).max(0.0);
-                    // At the point budget: first a supergradient ascent (it also helps where
-                    // the Newton step below does not apply, e.g. linearised cones).
-                    if !converged {
-                        let (u1, q1) = polish(&set, scale(-1.0, &nu), 100);
-                        keep(&mut best, scale(-1.0, &u1), -q1);
-                    }
-                    // The value of the certified region exactly: Newton on the KKT system of
-                    // the near-active contacts (the search leaves `gap` in the value).
-                    if (opts.cone == Cone::Exact || !converged) && gap > 1e-15 * upper.abs() {
-                        let delta = (3.0 * (gap * upper.abs()).sqrt())
-                            .clamp(1e-9 * upper.abs(), upper.abs());
-                        let (n2, h2) = active_set_newton(&set, best.0, delta);
-                        keep(&mut best, n2, h2);
-                    }
-                    if !converged {
-                        let (u3, q3) = polish(&set, scale(-1.0, &best.0), 50);
-                        keep(&mut best, scale(-1.0, &u3), -q3);
-                    }
-                    let (nu_b, r_hi) = best;
-                    let d = -r_hi;
-                    Distance {
-                        d,
-                        u: SVector::from(scale(-1.0, &nu_b)),
-                        force_closure: lower > 0.0,
-                        bound: -lower,
-                        certified: converged || -lower - d <= opts.tol * d.abs(),
-                        iterations: iterations + it2,
-                    }
+            iterations: it2,
+        } => {
+            // The best attained `(ν, h_W(ν))`; each refinement below only replaces it when it
+            // is lower.
+            let mut best = (nu, upper);
+            let keep = |best: &mut ([f64; D], f64), n: [f64; D], h: f64| {
+                if h < best.1 {
+                    *best = (n, h);
                 }
-                Inscribed::Separated { nu, h } => Distance {
-                    // The origin is outside but within GJK's tolerance of the set: d ∈ [−h, 0⁺].
-                    d: -h,
-                    u: SVector::from(scale(-1.0, &nu)),
-                    force_closure: false,
-                    bound: (-h).max(1e-13 * set.radius()),
-                    certified: true,
-                    iterations,
-                },
-                Inscribed::Flat { nu, h } => Distance {
-                    // Empty interior: never force closure, the origin lies in the flat set.
-                    d: -h,
-                    u: SVector::from(scale(-1.0, &nu)),
-                    force_closure: false,
-                    bound: 0.0f64.max(-h),
-                    certified: true,
-                    iterations,
-                },
+            };
+            let gap = (upper - lower).max(0.0);
+            // Boundary grasps (`upper` zero to rounding) have nothing to polish.
+            if upper > zero {
+                // At the point budget: first a supergradient ascent (it also helps where the
+                // Newton step below does not apply, e.g. linearised cones).
+                if !converged {
+                    let (u1, q1) = polish(&set, scale(-1.0, &nu), 100);
+                    keep(&mut best, scale(-1.0, &u1), -q1);
+                }
+                // The value of the certified region exactly: Newton on the KKT system of the
+                // near-active contacts (the search leaves `gap` in the value).
+                if (opts.cone == Cone::Exact || !converged) && gap > 1e-15 * upper.abs() {
+                    let delta =
+                        (3.0 * (gap * upper.abs()).sqrt()).clamp(1e-9 * upper.abs(), upper.abs());
+                    let (n2, h2) = active_set_newton(&set, best.0, delta);
+                    keep(&mut best, n2, h2);
+                }
+                if !converged {
+                    let (u3, q3) = polish(&set, scale(-1.0, &best.0), 50);
+                    keep(&mut best, scale(-1.0, &u3), -q3);
+                }
             }
+            let (nu_b, r_hi) = best;
+            answer(
+                -r_hi,
+                -lower,
+                scale(-1.0, &nu_b),
+                zero,
+                opts.tol,
+                iterations + it2,
+            )
+        }
+        // The origin is outside after all, but within GJK's tolerance of the set:
+        // `d ∈ [−h, 1e-13·radius]`, zero to rounding.
+        Inscribed::Separated { nu, h } => answer(
+            -h,
+            1e-13 * set1.radius(),
+            scale(-1.0, &nu),
+            zero,
+            opts.tol,
+            iterations,
+        ),
+        // Empty interior, the origin in the set (to GJK's tolerance): `d = 0`, attained (to
+        // rounding) on both sides of the flat set's normal.
+        Inscribed::Flat { nu } => {
+            let neg = scale(-1.0, &nu);
+            let (qp, qn) = (set.q(&nu), set.q(&neg));
+            let (u, q) = if qp >= qn { (nu, qp) } else { (neg, qn) };
+            answer(q, 1e-13 * set1.radius(), u, zero, opts.tol, iterations)
         }
     }
 }

@@ -17,11 +17,13 @@
 //!   global value, whatever the number of local optima.
 //!
 //! The search starts from the GJK corral when it is a simplex holding the origin strictly inside
-//! (then `r_lo > 0` from the first step); otherwise from a greedy simplex of support points, which
-//! need not contain the origin (the hull's facets are oriented outward from the simplex's
-//! centroid, see [`super::inner_hull`]).
+//! (then `r_lo > 0` from the first step); otherwise from [`initial_simplex`], which also tells
+//! a flat set (empty interior, inscribed radius zero) from a thin one by asking the support
+//! mapping; that simplex need not contain the origin (the hull's facets are oriented outward
+//! from the simplex's centroid, see [`super::inner_hull`]).
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
 use super::aggregate::WrenchSet;
+use super::initial_simplex::{Start, initial_simplex};
 use super::inner_hull::Hull;
 use super::linalg::{dot, norm, scale, sub};
 
@@ -51,65 +53,12 @@ pub enum Inscribed<const D: usize> {
         /// `h_W(ν) < 0`.
         h: f64,
     },
-    /// `W` has empty interior (no full-dimensional simplex among support points); `ν` is a
-    /// normal of its affine hull and `h` = `max(h_W(ν), h_W(−ν))`-side value nearest zero.
+    /// `W` has empty interior: it lies within [`WrenchSet::zero`] of a hyperplane
+    /// ([`initial_simplex`]), so its inscribed radius is zero.
     Flat {
-        /// Unit normal of the flat set.
+        /// Unit normal of the flat set (or of its thinnest direction).
         nu: [f64; D],
-        /// `h_W(ν)`.
-        h: f64,
     },
-}
-
-/// Picks `D + 1` affinely independent points greedily (largest distance to the affine hull of
-/// those already picked); `Err(normal)` when the candidates span less than `D` dimensions.
-fn pick_simplex<const D: usize>(cands: &[[f64; D]], eps: f64) -> Result<Vec<[f64; D]>, [f64; D]> {
-    let mut chosen = vec![cands[0]];
-    let mut basis: Vec<[f64; D]> = Vec::new();
-    let resid = |q: &[f64; D], basis: &[[f64; D]], o: &[f64; D]| {
-        let mut r = sub(q, o);
-        for b in basis {
-            let t = dot(&r, b);
-            for k in 0..D {
-                r[k] -= t * b[k];
-            }
-        }
-        r
-    };
-    while chosen.len() < D + 1 {
-        let mut best = (0.0, 0usize, [0.0; D]);
-        for (i, q) in cands.iter().enumerate() {
-            let r = resid(q, &basis, &chosen[0]);
-            let n = norm(&r);
-            if n > best.0 {
-                best = (n, i, r);
-            }
-        }
-        if best.0 <= eps {
-            // a unit vector orthogonal to the span of the basis
-            for k in 0..D {
-                let mut e = [0.0; D];
-                e[k] = 1.0;
-                let r = resid(&e, &basis, &[0.0; D]);
-                let n = norm(&r);
-                if n > 0.5 {
-                    let mut u = r;
-                    for x in u.iter_mut() {
-                        *x /= n;
-                    }
-                    return Err(u);
-                }
-            }
-            return Err([0.0; D]);
-        }
-        let mut b = best.2;
-        for x in b.iter_mut() {
-            *x /= best.0;
-        }
-        basis.push(b);
-        chosen.push(cands[best.1]);
-    }
-    Ok(chosen)
 }
 
 /// The inscribed radius of `set` about the origin with a certified interval (module docs).
@@ -122,6 +71,7 @@ pub fn inscribed_radius<const D: usize>(
 ) -> Inscribed<D> {
     let radius = set.radius().max(f64::MIN_POSITIVE);
     let eps = 1e-12 * radius;
+    let zero = set.zero();
     // A GJK corral of D + 1 points holds the origin strictly inside: the best initial simplex
     // (its inradius about the origin is already a positive lower bound).
     let from_seeds = (seeds.len() == D + 1)
@@ -130,36 +80,21 @@ pub fn inscribed_radius<const D: usize>(
         .filter(|h| h.facets.iter().all(|f| f.offset > eps));
     let mut hull = match from_seeds {
         Some(h) => h,
-        None => {
-            let mut cands: Vec<[f64; D]> = seeds.to_vec();
-            for k in 0..D {
-                for s in [1.0, -1.0] {
-                    let mut e = [0.0; D];
-                    e[k] = s;
-                    cands.push(set.support(&e).1);
-                }
-            }
-            let pts = match pick_simplex(&cands, 1e-9 * radius) {
-                Ok(p) => p,
-                Err(nu) => {
-                    let h1 = set.support(&nu).0;
-                    let neg = scale(-1.0, &nu);
-                    let h2 = set.support(&neg).0;
-                    return if h1 <= h2 {
-                        Inscribed::Flat { nu, h: h1 }
-                    } else {
-                        Inscribed::Flat { nu: neg, h: h2 }
+        None => match initial_simplex(set, seeds) {
+            Start::Flat(nu) => return Inscribed::Flat { nu },
+            Start::Simplex(pts) => {
+                // The last point found is the one off the thinnest direction.
+                let thin = sub(&pts[D], &pts[0]);
+                let Some(h) = Hull::simplex(pts) else {
+                    // Numerically flat even so (a sliver simplex no solve can resolve).
+                    let n = norm(&thin);
+                    return Inscribed::Flat {
+                        nu: if n > 0.0 { scale(1.0 / n, &thin) } else { thin },
                     };
-                }
-            };
-            let Some(h) = Hull::simplex(pts) else {
-                return Inscribed::Flat {
-                    nu: [0.0; D],
-                    h: 0.0,
                 };
-            };
-            h
-        }
+                h
+            }
+        },
     };
     let mut upper = f64::INFINITY;
     let mut best_nu = [0.0; D];
@@ -172,12 +107,11 @@ pub fn inscribed_radius<const D: usize>(
         let Some(f) = hull.min_facet() else {
             // Every live facet is frozen (offset at or above the target when it was made).
             let lower = best_lower.max(hull.frozen_min.min(floor)).min(upper);
-            let gap = upper - lower;
             return Inscribed::Radius {
                 lower,
                 upper,
                 nu: best_nu,
-                converged: gap <= tol * upper.abs() || gap <= eps,
+                converged: upper - lower <= tol * lower.max(0.0),
                 iterations: it,
             };
         };
@@ -205,12 +139,17 @@ pub fn inscribed_radius<const D: usize>(
             };
         }
         let gap = upper - lower;
-        let converged = gap <= tol * upper.abs() || gap <= eps;
+        // Relative to the lower bound: then the polished `d ∈ [−upper, −lower]` meets
+        // `bound − d ≤ tol·|d|` too.
+        let converged = gap <= tol * lower.max(0.0);
+        // Rounding: no narrower interval can be told apart (reported, not certified), or the
+        // origin is on the boundary (`upper` is zero to rounding: `d = 0`).
+        let noise = gap <= eps || upper <= zero;
         let stuck = floor <= offset;
         // The facet budget bounds memory (and time) where symmetric grasps make the hull
         // explode: ZQ Example 1's cuboid needs 235k facets for 280 support points.
         let full = hull.live > MAX_FACETS;
-        if converged || stuck || full || it >= max_iter || h - offset <= eps {
+        if converged || noise || stuck || full || it >= max_iter || h - offset <= eps {
             return Inscribed::Radius {
                 lower: lower.min(upper),
                 upper,

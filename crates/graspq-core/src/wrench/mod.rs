@@ -14,6 +14,7 @@ pub mod contact;
 pub mod distance;
 pub mod grasp;
 pub mod grasp_matrix;
+mod initial_simplex;
 mod inner_hull;
 pub mod inscribed_radius;
 pub mod linalg;
