@@ -21,9 +21,10 @@
 //! lower bound of the true maximum; `bound` is a certified upper bound.
 use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
+use super::contact::ContactModel;
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
-use super::linalg::{norm, scale};
+use super::linalg::{axpy, norm, scale};
 use super::nearest_point::{Nearest, nearest_point};
 use super::polish::polish;
 use super::ray_exit::ray_exit_normal;
@@ -220,11 +221,51 @@ pub fn distance_of<const D: usize>(
 ) -> Distance<D> {
     let extent = cols.iter().map(|c| c.extent()).fold(0.0, f64::max);
     let (size, inv) = power_of_two(extent);
-    let unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.scaled(inv)).collect();
+    let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.scaled(inv)).collect();
+    if criterion == Criterion::W1 && opts.cone == Cone::Exact {
+        unit = linear_soft_fingers_as_pieces(&unit);
+    }
     let mut r = unit_distance(&unit, criterion, opts);
     r.d *= size;
     r.bound *= size;
     r
+}
+
+/// `W_c^1` with every SFCl contact replaced by the pieces of its bicone (eq. 3): the disc of its
+/// tangential forces (a PCwF contact, eq. 2) and its two spin tips `a ± μ_s s` (frictionless
+/// points, eq. 1). The bicone is the convex hull of its rim and its tips, so `W_c^1 = conv ⋃ W_i`
+/// (eqs. 24, 38) is the same set to the last bit of every support value; but a worst direction
+/// where rim and tip tie — common with soft fingers, e.g. at the optimum of every parallel-jaw
+/// grasp — is then a tie between two contacts, which the KKT solve of
+/// [`super::active_set`] handles, instead of a kink inside one contact's support function,
+/// which it cannot (the polished `d` stayed 7e-5 away from the optimum there). Not valid for
+/// `W_c^M`, whose Minkowski sums take each contact whole.
+fn linear_soft_fingers_as_pieces<const D: usize>(
+    cols: &[ContactColumns<D>],
+) -> Vec<ContactColumns<D>> {
+    let mut out = Vec::with_capacity(cols.len() + 2);
+    for c in cols {
+        match c.model {
+            ContactModel::Sfcl { mu, mu_s } => {
+                out.push(ContactColumns {
+                    model: ContactModel::Pcwf { mu },
+                    s: [0.0; D],
+                    ..*c
+                });
+                for sign in [1.0, -1.0] {
+                    out.push(ContactColumns {
+                        a: axpy(&c.a, sign * mu_s, &c.s),
+                        b: [0.0; D],
+                        c: [0.0; D],
+                        s: [0.0; D],
+                        model: ContactModel::Fpc,
+                    });
+                }
+            }
+            _ => out.push(*c),
+        }
+    }
+    out
 }
 
 /// The answer from a certified interval `[d, bound]` attained at `u` (ZQ eq. 8's three cases):
