@@ -21,6 +21,7 @@
 //! lower bound of the true maximum; `bound` is a certified upper bound.
 use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
+use super::coaxial::{axis_frame, coaxial_axis, lift, sliced};
 use super::contact::ContactModel;
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
@@ -225,7 +226,8 @@ pub fn distance_of<const D: usize>(
     if criterion == Criterion::W1 && opts.cone == Cone::Exact {
         unit = linear_soft_fingers_as_pieces(&unit);
     }
-    let mut r = unit_distance(&unit, criterion, opts);
+    let mut r = coaxial_distance(&unit, criterion, opts)
+        .unwrap_or_else(|| unit_distance(&unit, criterion, opts));
     r.d *= size;
     r.bound *= size;
     r
@@ -266,6 +268,42 @@ fn linear_soft_fingers_as_pieces<const D: usize>(
         }
     }
     out
+}
+
+/// A spatial grasp whose contacts all lie on one line with their normals along it: the distance
+/// on the 5-D slice of [`super::coaxial`] (its worst directions form a circle in six
+/// dimensions); `None` for any other grasp.
+fn coaxial_distance<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Option<Distance<D>> {
+    if D != 6 {
+        return None;
+    }
+    let six = |v: &[f64; D]| -> [f64; 6] { std::array::from_fn(|k| v[k]) };
+    let cols6: Vec<ContactColumns<6>> = cols
+        .iter()
+        .map(|c| ContactColumns {
+            a: six(&c.a),
+            b: six(&c.b),
+            c: six(&c.c),
+            s: six(&c.s),
+            model: c.model,
+        })
+        .collect();
+    let e = coaxial_axis(&cols6, opts.cone)?;
+    let frame = axis_frame(&e);
+    let r = unit_distance(&sliced(&frame, &cols6), criterion, opts);
+    let u = lift(&frame, &r.u.into());
+    Some(Distance {
+        d: r.d,
+        u: SVector::from_fn(|k, _| u[k]),
+        force_closure: r.force_closure,
+        bound: r.bound,
+        certified: r.certified,
+        iterations: r.iterations,
+    })
 }
 
 /// The answer from a certified interval `[d, bound]` attained at `u` (ZQ eq. 8's three cases):

@@ -10,6 +10,7 @@ pub mod active_set;
 pub mod aggregate;
 pub mod batch;
 pub mod classic;
+mod coaxial;
 pub mod contact;
 pub mod distance;
 pub mod grasp;
