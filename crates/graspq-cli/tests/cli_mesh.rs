@@ -131,11 +131,16 @@ fn demo_zq_hammer_searches_both_criteria_to_the_certified_grid_optimum() {
         let (p, d): (f64, f64) = (w[1].parse().unwrap(), w[2].parse().unwrap());
         assert_eq!(p, paper, "{row}");
         // the search reaches the 9⁴ grid's certified optimum (printed to 4 decimals), at the
-        // grid's corner α4 = α5 = 40, β4 = 0, β5 = π
+        // grid's corner α4 = α5 = 40, β4 = 0, β5 = π, or at its mirror image β4 = π, β5 = 2π
+        // (the same two contact points, the fingers swapped)
         assert!(d <= grid + 5e-5 && d > paper, "{row}");
-        assert_eq!(
-            &w[3..7],
-            ["α4=40.0", "β4=0.000", "α5=40.0", "β5=3.142"],
+        assert_eq!([w[3], w[5]], ["α4=40.0", "α5=40.0"], "{row}");
+        let beta = |s: &str, k: &str| -> f64 { s.strip_prefix(k).unwrap().parse().unwrap() };
+        let (b4, b5) = (beta(w[4], "β4="), beta(w[6], "β5="));
+        let pi = std::f64::consts::PI;
+        let at = |b: f64, want: f64| (b - want).abs() < 0.01;
+        assert!(
+            at(b4, 0.0) && at(b5, pi) || at(b4, pi) && at(b5, 2.0 * pi),
             "{row}"
         );
         assert!(row.contains("16 trials"), "{row}");

@@ -3,7 +3,7 @@
 //! gradients, see [`sensitivity`](super::sensitivity)) and projects it back onto the mesh
 //! (closest point), with Armijo backtracking; multi-start from seeded area-weighted samples.
 use super::criterion::evaluate;
-use super::parametric::{SearchOptions, SearchResult, Trial};
+use super::parametric::{SearchOptions, SearchResult, Trial, best_trial};
 use crate::mesh::{ContactFrame, Mesh, SeededRng, SurfacePoint};
 use crate::wrench::ContactModel;
 use crate::{GraspqError, Result};
@@ -193,14 +193,17 @@ pub fn optimize_on_mesh(
         .with_max_len(1) // trials differ widely in cost: one per task
         .map(|s| local_search(mesh, models, s, opts))
         .collect();
-    let best = (0..history.len())
-        .min_by(|&a, &b| history[a].value.total_cmp(&history[b].value))
-        .unwrap_or(0);
-    let pts: Vec<SurfacePoint> = history[best]
-        .params
-        .chunks_exact(3)
-        .map(|c| mesh.project_unchecked(&Point3::new(c[0], c[1], c[2])))
-        .collect();
+    let points_of = |t: &Trial| -> Vec<SurfacePoint> {
+        t.params
+            .chunks_exact(3)
+            .map(|c| mesh.project_unchecked(&Point3::new(c[0], c[1], c[2])))
+            .collect()
+    };
+    let best = best_trial(&history, opts, |t, audit| {
+        evaluate(&frames_of(&points_of(t)), models, &opts.criterion, audit)
+            .map_or(f64::INFINITY, |e| e.value)
+    });
+    let pts = points_of(&history[best]);
     Ok(SearchResult {
         best,
         frames: frames_of(&pts),

@@ -64,7 +64,7 @@ impl Default for SearchOptions {
 /// [`crate::wrench::distance`]); the best grasp is re-scored exactly by the caller if needed.
 pub fn search_distance_options() -> DistanceOptions {
     DistanceOptions {
-        tol: 1e-3,
+        tol: 1e-4,
         max_iter: 150,
         ..DistanceOptions::default()
     }
@@ -202,6 +202,46 @@ fn value_and_gradient(
         }
     };
     Some((ev.value, grad, ev.worst_direction))
+}
+
+/// The index of the best trial: the lowest value, except that trials whose values lie within
+/// the search's certificate width of the lowest are told apart by their distances certified
+/// to the default width (`certified(trial, options)`). A search value is a local optimum of
+/// `q` within `tol` of the truth (`tol = 1e-3`, [`search_distance_options`]), so near-tied trial
+/// ends — several trials converging on the same corner of the hammer's box, 1e-4 apart — could
+/// otherwise be ranked by the noise of the loose certificate (a hammer search picked an end
+/// 2.5e-4 worse than it looked, and short of the grid optimum another trial had reached).
+/// Trial values are left as they were evaluated.
+pub(crate) fn best_trial(
+    history: &[Trial],
+    opts: &SearchOptions,
+    certified: impl Fn(&Trial, &DistanceOptions) -> f64 + Sync,
+) -> usize {
+    let lowest = (0..history.len())
+        .min_by(|&a, &b| history[a].value.total_cmp(&history[b].value))
+        .unwrap_or(0);
+    let SearchCriterion::Distance { .. } = opts.criterion else {
+        return lowest; // `Q` is evaluated exactly
+    };
+    let v = history[lowest].value;
+    let width = 2.0 * opts.distance.tol * v.abs();
+    let audit = DistanceOptions {
+        tol: DistanceOptions::default().tol,
+        ..opts.distance
+    };
+    let near: Vec<usize> = (0..history.len())
+        .filter(|&k| history[k].value <= v + width)
+        .collect();
+    if near.len() < 2 {
+        return lowest;
+    }
+    let exact: Vec<f64> = near
+        .par_iter()
+        .map(|&k| certified(&history[k], &audit))
+        .collect();
+    (0..near.len())
+        .min_by(|&a, &b| exact[a].total_cmp(&exact[b]).then(near[a].cmp(&near[b])))
+        .map_or(lowest, |i| near[i])
 }
 
 /// Maximises the grasp quality over the contacts' surface parameters (minimises `d`, or
@@ -344,9 +384,11 @@ pub fn optimize_parametric(
             }
         })
         .collect();
-    let best = (0..history.len())
-        .min_by(|&a, &b| history[a].value.total_cmp(&history[b].value))
-        .unwrap_or(0);
+    let best = best_trial(&history, opts, |t, audit| {
+        frames_of(contacts, &t.params)
+            .and_then(|fr| evaluate(&fr, &models, &opts.criterion, audit))
+            .map_or(f64::INFINITY, |e| e.value)
+    });
     let frames = frames_of(contacts, &history[best].params)?;
     Ok(SearchResult {
         best,
