@@ -363,6 +363,10 @@ fn unit_distance<const D: usize>(
         cone: opts.cone,
     };
     let zero = set.zero();
+    // GJK found the origin within this of `W_c^1 ⊂ W`, so `q ≤ inside` everywhere: an upper
+    // bound of `d` whatever the inner polytope has reached (e.g. an origin on the boundary,
+    // found at once by a support value of zero while the polytope still excludes it).
+    let inside = 1e-13 * set1.radius();
     match inscribed_radius(&set, &corral, opts.tol, opts.max_iter) {
         Inscribed::Radius {
             lower,
@@ -404,7 +408,7 @@ fn unit_distance<const D: usize>(
             let (nu_b, r_hi) = best;
             answer(
                 -r_hi,
-                -lower,
+                (-lower).min(inside),
                 scale(-1.0, &nu_b),
                 zero,
                 opts.tol,
@@ -413,21 +417,16 @@ fn unit_distance<const D: usize>(
         }
         // The origin is outside after all, but within GJK's tolerance of the set:
         // `d ∈ [−h, 1e-13·radius]`, zero to rounding.
-        Inscribed::Separated { nu, h } => answer(
-            -h,
-            1e-13 * set1.radius(),
-            scale(-1.0, &nu),
-            zero,
-            opts.tol,
-            iterations,
-        ),
+        Inscribed::Separated { nu, h } => {
+            answer(-h, inside, scale(-1.0, &nu), zero, opts.tol, iterations)
+        }
         // Empty interior, the origin in the set (to GJK's tolerance): `d = 0`, attained (to
         // rounding) on both sides of the flat set's normal.
         Inscribed::Flat { nu } => {
             let neg = scale(-1.0, &nu);
             let (qp, qn) = (set.q(&nu), set.q(&neg));
             let (u, q) = if qp >= qn { (nu, qp) } else { (neg, qn) };
-            answer(q, 1e-13 * set1.radius(), u, zero, opts.tol, iterations)
+            answer(q, inside, u, zero, opts.tol, iterations)
         }
     }
 }
