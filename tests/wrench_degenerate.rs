@@ -462,3 +462,135 @@ fn wrenches_too_large_for_floating_point_are_an_error_naming_the_contact() {
     assert_eq!(e.kind(), "OutOfRange");
     assert!(e.to_string().starts_with("contacts[1]"), "{e}");
 }
+
+/// The planar counterpart of [`check`] (3-D wrench space `(f_x, f_y, τ)`), under a rotation by
+/// `angle`, a shift and a change of length unit.
+fn check_planar(
+    cs: &[PlanarContact],
+    angle: f64,
+    shift: [f64; 2],
+    scale: f64,
+    boundary: bool,
+) -> Result<(), TestCaseError> {
+    let rot = nalgebra::Rotation2::new(angle);
+    let moved: Vec<PlanarContact> = cs
+        .iter()
+        .map(|c| {
+            PlanarContact::new_indexed(
+                0,
+                scale * (rot * c.point + nalgebra::Vector2::from(shift)),
+                rot * c.normal,
+                c.model,
+            )
+            .unwrap()
+        })
+        .collect();
+    let g = PlanarGrasp::new(cs.to_vec(), TorqueFrame::Invariant).unwrap();
+    let h = PlanarGrasp::new(moved, TorqueFrame::Invariant).unwrap();
+    let opts = audit();
+    for crit in [Criterion::W1, Criterion::WM] {
+        let (a, b) = (g.distance_with(crit, &opts), h.distance_with(crit, &opts));
+        for (x, grasp) in [(&a, &g), (&b, &h)] {
+            prop_assert_eq!(x.force_closure, x.d < 0.0, "{:?} {:?}", crit, x);
+            prop_assert!(x.d <= x.bound, "{:?} {:?}", crit, x);
+            if x.certified {
+                prop_assert!(x.bound - x.d <= opts.tol * x.d.abs(), "{:?} {:?}", crit, x);
+            }
+            let set = grasp.wrench_set(crit, Cone::Exact);
+            let zero = 1e-11 * grasp.wrench_set(Criterion::W1, Cone::Exact).radius();
+            prop_assert!(
+                (set.q(&x.u.into()) - x.d).abs() <= zero.max(1e-12 * x.d.abs()),
+                "{:?} {:?}",
+                crit,
+                x
+            );
+            for k in 0..6 {
+                let mut e = [0.0; 3];
+                e[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
+                prop_assert!(set.q(&e) <= x.bound + zero, "{:?} {:?}", crit, x);
+            }
+            if boundary {
+                prop_assert!(
+                    x.d == 0.0 && x.bound == 0.0 && x.certified,
+                    "{:?} {:?}",
+                    crit,
+                    x
+                );
+            }
+        }
+        let slack = 1e-11 * h.wrench_set(Criterion::W1, Cone::Exact).radius();
+        let la = scale * a.d;
+        prop_assert!(
+            b.d <= scale * a.bound + slack && la <= b.bound + slack,
+            "{:?} {:?} {:?}",
+            crit,
+            a,
+            b
+        );
+        if a.certified && b.certified {
+            prop_assert!(
+                (b.d - la).abs() <= 1e-9 * la.abs() + slack,
+                "{:?} {} vs λ·{}",
+                crit,
+                b.d,
+                a.d
+            );
+        }
+        prop_assert_eq!(
+            a.force_closure,
+            b.force_closure,
+            "{:?} {:?} {:?}",
+            crit,
+            a,
+            b
+        );
+    }
+    Ok(())
+}
+
+fn planar_contacts(raw: &[([f64; 2], f64, bool, f64)]) -> Vec<PlanarContact> {
+    raw.iter()
+        .map(|&(p, t, fpc, mu)| {
+            let m = if fpc {
+                PlanarModel::Fpc
+            } else {
+                PlanarModel::Pcwf { mu }
+            };
+            let n = nalgebra::Vector2::new(t.cos(), t.sin());
+            PlanarContact::new_indexed(0, nalgebra::Vector2::from(p), n, m).unwrap()
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn planar_degenerate_families(
+        raw in prop::collection::vec((prop::array::uniform2(-1.0..1.0f64), -3.2..3.2f64, prop::bool::ANY, prop_oneof![Just(0.0), 0.05..1.0f64]), 2..5),
+        on_line in prop::bool::ANY,
+        angle in -3.1..3.1f64,
+        shift in prop::array::uniform2(-10.0..10.0f64),
+        log_scale in -6.0..6.0f64,
+    ) {
+        // free contacts, or contacts on one line (the x axis)
+        let raw: Vec<_> = raw.into_iter().map(|(p, t, f, mu)| (if on_line { [p[0], 0.0] } else { p }, t, f, mu)).collect();
+        let cs = planar_contacts(&raw);
+        prop_assume!(cs.iter().any(|c| (c.point - cs[0].point).norm() > 1e-3));
+        check_planar(&cs, angle, shift, 10f64.powf(log_scale), false)?;
+    }
+
+    #[test]
+    fn planar_boundary_grasps(
+        pushes in prop::collection::vec((-1.0..1.0f64, 0.0..1.5f64, prop::bool::ANY), 2..5),
+        angle in -3.1..3.1f64,
+        shift in prop::array::uniform2(-10.0..10.0f64),
+        log_scale in -6.0..6.0f64,
+    ) {
+        // an antipodal frictionless pair along x and contacts pushing along +y from y = −1:
+        // W lies in {f_y ≥ 0} with the origin on its boundary
+        let mut raw = vec![([1.0, 0.0], std::f64::consts::PI, true, 0.0), ([-1.0, 0.0], 0.0, true, 0.0)];
+        raw.extend(pushes.into_iter().map(|(x, mu, f)| ([x, -1.0], std::f64::consts::FRAC_PI_2, f, mu)));
+        check_planar(&planar_contacts(&raw), angle, shift, 10f64.powf(log_scale), true)?;
+    }
+}
