@@ -1,11 +1,26 @@
 //! Small symmetric eigenproblems with sorted, sign-normalised eigenvectors (allocation-free).
 //! Internal helpers of Definition 1 (σ = eig K11, μ = eig K_V).
+//!
+//! Both solvers are scale-free: the matrix is first divided by the power of two nearest its
+//! largest entry (exact), so no product of entries can overflow or underflow, and the
+//! eigenvalues are multiplied back. Scaling the input by `2^j` scales the eigenvalues by exactly
+//! `2^j` and leaves the eigenvectors bit-identical.
+use crate::geometry::scale::{ldexp, max_exponent};
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 /// Eigenvalues (ascending) and unit eigenvectors of a symmetric 2×2 matrix, closed form.
 /// The smaller eigenvalue is computed as `det / λ_max`, which keeps its relative accuracy.
 pub(crate) fn sym2(m: &Matrix2<f64>) -> ([f64; 2], [Vector2<f64>; 2]) {
-    let (a, b, c) = (m[(0, 0)], 0.5 * (m[(0, 1)] + m[(1, 0)]), m[(1, 1)]);
+    let Some(e) = max_exponent(m.iter().copied()) else {
+        return ([0.0; 2], [Vector2::x(), Vector2::y()]);
+    };
+    let (l, v) = sym2_unit(&m.map(|x| ldexp(x, -e)));
+    (l.map(|x| ldexp(x, e)), v)
+}
+
+/// [`sym2`] of a matrix with entries of order one.
+fn sym2_unit(m: &Matrix2<f64>) -> ([f64; 2], [Vector2<f64>; 2]) {
+    let (a, b, c) = (m[(0, 0)], 0.5 * m[(0, 1)] + 0.5 * m[(1, 0)], m[(1, 1)]);
     let mean = 0.5 * (a + c);
     let r = (0.5 * (a - c)).hypot(b);
     let hi = mean + r;
@@ -44,10 +59,19 @@ pub(crate) fn normalise_sign3(v: Vector3<f64>) -> Vector3<f64> {
 /// cyclic Jacobi rotations: allocation-free, high relative accuracy, robust for repeated
 /// eigenvalues, and several times faster than a general iterative QR at this size.
 pub(crate) fn sym3(m: &Matrix3<f64>) -> ([f64; 3], [Vector3<f64>; 3]) {
+    let Some(e) = max_exponent(m.iter().copied()) else {
+        return ([0.0; 3], [Vector3::x(), Vector3::y(), Vector3::z()]);
+    };
+    let (l, v) = sym3_unit(&m.map(|x| ldexp(x, -e)));
+    (l.map(|x| ldexp(x, e)), v)
+}
+
+/// [`sym3`] of a matrix with entries of order one.
+fn sym3_unit(m: &Matrix3<f64>) -> ([f64; 3], [Vector3<f64>; 3]) {
     let mut a = [[0.0; 3]; 3];
     for (r, row) in a.iter_mut().enumerate() {
         for (c, x) in row.iter_mut().enumerate() {
-            *x = 0.5 * (m[(r, c)] + m[(c, r)]);
+            *x = 0.5 * m[(r, c)] + 0.5 * m[(c, r)];
         }
     }
     let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]; // columns are eigenvectors
@@ -55,12 +79,18 @@ pub(crate) fn sym3(m: &Matrix3<f64>) -> ([f64; 3], [Vector3<f64>; 3]) {
         let mut rotated = false;
         for (p, q, r) in [(0usize, 1usize, 2usize), (0, 2, 1), (1, 2, 0)] {
             let apq = a[p][q];
-            if apq == 0.0 || apq.abs() <= 1e-18 * (a[p][p].abs() * a[q][q].abs()).sqrt() {
+            // Negligible against the diagonal (each root taken first: no underflow).
+            if apq == 0.0 || apq.abs() <= 1e-18 * a[p][p].abs().sqrt() * a[q][q].abs().sqrt() {
                 continue;
             }
             rotated = true;
             let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
-            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            // t = sgn θ / (|θ| + √(θ² + 1)), ≈ 1/(2θ) where θ² would overflow.
+            let t = if theta.abs() > 1e150 {
+                0.5 / theta
+            } else {
+                theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+            };
             let c = 1.0 / (t * t + 1.0).sqrt();
             let s = t * c;
             a[p][p] -= t * apq;
