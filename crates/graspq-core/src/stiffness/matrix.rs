@@ -2,25 +2,38 @@
 //! definite for a stable grasp, in hybrid coordinates `K = [[K11, K12], [K12ᵀ, K22]]` (eq. 4).
 //!
 //! Validation (DESIGN.md, "Bad input"): every entry finite; symmetric within a relative
-//! tolerance [`SYMMETRY_TOLERANCE`] of the largest entry (the stored matrix is then the exact
-//! symmetric part `(K + Kᵀ)/2`); positive definite, i.e. every eigenvalue greater than
+//! tolerance [`SYMMETRY_TOLERANCE`] (the stored matrix is then the exact symmetric part
+//! `(K + Kᵀ)/2`); positive definite, i.e. every eigenvalue greater than
 //! [`DEFINITENESS_TOLERANCE`] times the largest one — otherwise the error names the first
 //! failing eigenvalue in ascending order and its value.
+//!
+//! Both tests are unit-free: they are applied to `K'`, the matrix in the force and length units
+//! in which it is of order one (`units.rs`; a congruence by powers of two), because the raw
+//! entries of `K11` (force/length) and `K22` (force·length) differ by the square of the length
+//! unit. A grasp is thus accepted or rejected alike in millimetres and in metres. The
+//! eigenvalue an error reports is that of `K` itself, with the same index: by Sylvester's law of
+//! inertia (Ostrowski's theorem) the `i`-th eigenvalues of `K` and `K'` have the same sign.
 use crate::error::{GraspqError, Result};
 use crate::geometry::frame::{PlanarFrameChange, SpatialFrameChange};
+use crate::geometry::scale::ldexp;
+use crate::stiffness::units::StiffnessUnits;
 use nalgebra::{Matrix2, Matrix3, Matrix6, SMatrix, Vector2};
 
-/// Relative tolerance on `|K_ij − K_ji|`, as a fraction of `max |K_ij|`.
+/// Relative tolerance on `|K_ij − K_ji|`, as a fraction of `max |K_ij|` (in the units of `K'`).
 pub const SYMMETRY_TOLERANCE: f64 = 1e-8;
-/// An eigenvalue counts as positive when it exceeds this fraction of the largest eigenvalue.
+/// An eigenvalue of `K'` counts as positive when it exceeds this fraction of the largest one.
 pub const DEFINITENESS_TOLERANCE: f64 = 1e-13;
+
+/// `(A + Aᵀ)/2` without overflow.
+fn symmetrised<const N: usize>(k: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
+    k * 0.5 + k.transpose() * 0.5
+}
 
 /// Checks finiteness and symmetry; returns the symmetric part.
 fn symmetric_part<const N: usize>(
     item: &str,
     k: &SMatrix<f64, N, N>,
 ) -> Result<SMatrix<f64, N, N>> {
-    let mut scale = 0.0_f64;
     for r in 0..N {
         for c in 0..N {
             let x = k[(r, c)];
@@ -31,38 +44,42 @@ fn symmetric_part<const N: usize>(
                     value: x,
                 });
             }
-            scale = scale.max(x.abs());
         }
     }
+    let kn = StiffnessUnits::of(k).normalise(k);
+    let scale = kn.amax();
     let mut worst = (0, 0, 0.0_f64);
     for r in 0..N {
         for c in (r + 1)..N {
-            let d = (k[(r, c)] - k[(c, r)]).abs();
+            let d = (kn[(r, c)] - kn[(c, r)]).abs();
             if d > worst.2 {
                 worst = (r, c, d);
             }
         }
     }
     if worst.2 > SYMMETRY_TOLERANCE * scale {
+        let (r, c, _) = worst;
         return Err(GraspqError::NotSymmetric {
             item: item.to_string(),
-            row: worst.0,
-            col: worst.1,
-            value: worst.2,
+            row: r,
+            col: c,
+            value: (k[(r, c)] - k[(c, r)]).abs(),
         });
     }
-    Ok((k + k.transpose()) * 0.5)
+    Ok(symmetrised(k))
 }
 
-/// Positive definiteness: a Cholesky factorisation with pivots above the tolerance accepts
-/// cheaply; otherwise the sorted eigenvalues decide and name the failure.
+/// Positive definiteness of `K'` (module docs): a Cholesky factorisation with pivots above the
+/// tolerance accepts cheaply; otherwise the sorted eigenvalues decide and name the failure.
 fn check_definite<const N: usize>(
     item: &str,
     k: &SMatrix<f64, N, N>,
-    eigenvalues: impl FnOnce(&SMatrix<f64, N, N>) -> [f64; N],
+    eigenvalues: impl Fn(&SMatrix<f64, N, N>) -> [f64; N],
 ) -> Result<()> {
-    let max_diag = (0..N).map(|i| k[(i, i)]).fold(0.0_f64, f64::max);
-    if let Some(ch) = k.cholesky() {
+    let units = StiffnessUnits::of(k);
+    let kn = units.normalise(k);
+    let max_diag = (0..N).map(|i| kn[(i, i)]).fold(0.0_f64, f64::max);
+    if let Some(ch) = kn.cholesky() {
         let l = ch.l_dirty();
         let min_pivot = (0..N)
             .map(|i| l[(i, i)] * l[(i, i)])
@@ -71,19 +88,48 @@ fn check_definite<const N: usize>(
             return Ok(());
         }
     }
-    let mut ev = eigenvalues(k);
-    ev.sort_by(f64::total_cmp);
+    let sorted = |m: &SMatrix<f64, N, N>| {
+        let mut ev = eigenvalues(m);
+        ev.sort_by(f64::total_cmp);
+        ev
+    };
+    let ev = sorted(&kn);
     let top = ev[N - 1];
-    for (index, &value) in ev.iter().enumerate() {
-        if value.is_nan() || value <= DEFINITENESS_TOLERANCE * top.max(0.0) || top <= 0.0 {
-            return Err(GraspqError::NotPositiveDefinite {
+    let failing = (0..N).find(|&i| {
+        let value = ev[i];
+        value.is_nan() || value <= DEFINITENESS_TOLERANCE * top.max(0.0) || top <= 0.0
+    });
+    match failing {
+        None => Ok(()),
+        Some(index) => {
+            // The same eigenvalue of K, computed in the force unit only (a similarity).
+            let own = sorted(&k.map(|x| ldexp(x, -units.force)));
+            Err(GraspqError::NotPositiveDefinite {
                 item: item.to_string(),
                 index,
-                value,
-            });
+                value: ldexp(own[index], units.force),
+            })
         }
     }
-    Ok(())
+}
+
+/// `Tᵀ K T` computed in the units of `K` (`T`'s translational-by-rotational block is a length),
+/// symmetrised: exact under power-of-two changes of unit, and overflowing only if the answer does.
+fn congruence<const N: usize>(
+    k: &SMatrix<f64, N, N>,
+    t: &SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    let units = StiffnessUnits::of(k);
+    let nt = if N == 3 { 2 } else { 3 };
+    let tn = SMatrix::<f64, N, N>::from_fn(|r, c| {
+        if r < nt && c >= nt {
+            ldexp(t[(r, c)], -units.length)
+        } else {
+            t[(r, c)]
+        }
+    });
+    let kb = tn.transpose() * units.normalise(k) * tn;
+    units.restore(&symmetrised(&kb))
 }
 
 /// A validated planar (3×3) grasp stiffness matrix in hybrid coordinates `(v_x, v_y, ω)`.
@@ -101,6 +147,11 @@ impl PlanarStiffness {
             [e[0], e[1], e[2]]
         })?;
         Ok(Self { k: s })
+    }
+
+    /// Wraps a symmetric matrix known to be valid (internal: a normalised `K'`).
+    pub(crate) fn trusted(k: &Matrix3<f64>) -> Self {
+        Self { k: *k }
     }
 
     /// Builds from 9 entries in row-major order.
@@ -142,9 +193,8 @@ impl PlanarStiffness {
 
     /// `K̄ = Tᵀ K T` (LBR eq. 3): the same grasp seen from the new frames.
     pub fn transform(&self, t: &PlanarFrameChange) -> Self {
-        let kb = t.matrix().transpose() * self.k * t.matrix();
         Self {
-            k: (kb + kb.transpose()) * 0.5,
+            k: congruence(&self.k, t.matrix()),
         }
     }
 }
@@ -164,6 +214,11 @@ impl SpatialStiffness {
             [e[0], e[1], e[2], e[3], e[4], e[5]]
         })?;
         Ok(Self { k: s })
+    }
+
+    /// Wraps a symmetric matrix known to be valid (internal: a normalised `K'`).
+    pub(crate) fn trusted(k: &Matrix6<f64>) -> Self {
+        Self { k: *k }
     }
 
     /// Builds from 36 entries in row-major order.
@@ -205,22 +260,37 @@ impl SpatialStiffness {
 
     /// `K̄ = Tᵀ K T` (LBR eq. 3): the same grasp seen from the new frames.
     pub fn transform(&self, t: &SpatialFrameChange) -> Self {
-        let kb = t.matrix().transpose() * self.k * t.matrix();
         Self {
-            k: (kb + kb.transpose()) * 0.5,
+            k: congruence(&self.k, t.matrix()),
         }
     }
 }
 
-/// `K⁻¹` of a validated SPD matrix through its Cholesky factor (LU as a fallback for matrices
-/// that a frame change made numerically indefinite).
+/// `K⁻¹` of a validated SPD matrix through the Cholesky factor of `K'` (LU as a fallback for
+/// matrices that a frame change made numerically indefinite), restored to the caller's units.
 fn inverse_spd<const N: usize>(k: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
-    match k.cholesky() {
+    let (c, force) = inverse_spd_in_force_unit(k);
+    c.map(|x| ldexp(x, -force))
+}
+
+/// `(K⁻¹·2^f, f)`: the compliance in the force unit `2^f` of `K` (lengths in the caller's unit),
+/// for callers that must not overflow where only `K⁻¹` itself would.
+pub(crate) fn inverse_spd_in_force_unit<const N: usize>(
+    k: &SMatrix<f64, N, N>,
+) -> (SMatrix<f64, N, N>, i32) {
+    let units = StiffnessUnits::of(k);
+    let kn = units.normalise(k);
+    let cn = match kn.cholesky() {
         Some(ch) => ch.inverse(),
-        None => k
+        None => kn
             .try_inverse()
             .unwrap_or_else(|| SMatrix::from_element(f64::NAN)),
-    }
+    };
+    let restore = StiffnessUnits {
+        force: 0,
+        length: units.length,
+    };
+    (restore.restore_compliance(&cn), units.force)
 }
 
 #[cfg(test)]

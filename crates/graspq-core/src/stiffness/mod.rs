@@ -33,6 +33,7 @@ pub mod matrix;
 pub mod principal;
 pub mod quality;
 pub mod springs;
+mod units;
 
 pub use deflection::{
     PlanarDeflection, SpatialDeflection, planar_max_deflection, spatial_max_deflection,
