@@ -3,15 +3,18 @@
 //! axis (spatial, eq. 9) to the object. Both distances are convex in the object point, so over a
 //! polygon or polytope the maximum is attained at a vertex and the vertices suffice.
 //!
-//! The sets borrow the caller's slice: validation allocates nothing.
+//! The sets borrow the caller's slice: validation allocates nothing. The `*_scaled` queries
+//! measure the points multiplied by a power of two (exact), so callers can measure in a unit in
+//! which the object is of order one and no squared distance overflows or underflows.
 use crate::error::{GraspqError, Result};
+use crate::geometry::scale::max_exponent;
 use crate::geometry::screw::ScrewAxis;
 use nalgebra::{Point2, Point3};
 
 fn validate<const D: usize>(item: &str, coords: impl Iterator<Item = [f64; D]>) -> Result<usize> {
     let mut n = 0;
     let mut first = [0.0; D];
-    let mut spread = 0.0_f64;
+    let mut spread = false;
     for (i, c) in coords.enumerate() {
         for (j, &x) in c.iter().enumerate() {
             if !x.is_finite() {
@@ -25,8 +28,8 @@ fn validate<const D: usize>(item: &str, coords: impl Iterator<Item = [f64; D]>) 
         if i == 0 {
             first = c;
         } else {
-            let d2: f64 = (0..D).map(|j| (c[j] - first[j]).powi(2)).sum();
-            spread = spread.max(d2);
+            // Exact comparison: a squared distance would underflow for tiny objects.
+            spread |= c != first;
         }
         n += 1;
     }
@@ -36,7 +39,7 @@ fn validate<const D: usize>(item: &str, coords: impl Iterator<Item = [f64; D]>) 
             min: 1,
         });
     }
-    if spread.is_nan() || spread <= 0.0 {
+    if !spread {
         return Err(GraspqError::Degenerate {
             item: item.to_string(),
             reason: format!(
@@ -84,6 +87,16 @@ impl<'a> PlanarVertices<'a> {
     pub fn farthest_from_point(&self, c: &Point2<f64>) -> (usize, f64) {
         farthest(self.points, |p| (p - c).norm_squared())
     }
+
+    /// [`Self::farthest_from_point`] for the points multiplied by `factor` (a power of two).
+    pub fn farthest_from_point_scaled(&self, c: &Point2<f64>, factor: f64) -> (usize, f64) {
+        farthest(self.points, |p| (p * factor - c).norm_squared())
+    }
+
+    /// The binary exponent of the largest coordinate magnitude (`None` if all are zero).
+    pub fn max_exponent(&self) -> Option<i32> {
+        max_exponent(self.points.iter().flat_map(|p| [p.x, p.y]))
+    }
 }
 
 /// A nonempty set of finite spatial vertices that do not all coincide.
@@ -113,6 +126,16 @@ impl<'a> SpatialVertices<'a> {
     /// eq. 9. Ties go to the lowest index.
     pub fn farthest_from_axis(&self, axis: &ScrewAxis) -> (usize, f64) {
         farthest(self.points, |p| axis.distance_squared(p))
+    }
+
+    /// [`Self::farthest_from_axis`] for the points multiplied by `factor` (a power of two).
+    pub fn farthest_from_axis_scaled(&self, axis: &ScrewAxis, factor: f64) -> (usize, f64) {
+        farthest(self.points, |p| axis.distance_squared(&(p * factor)))
+    }
+
+    /// The binary exponent of the largest coordinate magnitude (`None` if all are zero).
+    pub fn max_exponent(&self) -> Option<i32> {
+        max_exponent(self.points.iter().flat_map(|p| [p.x, p.y, p.z]))
     }
 }
 

@@ -11,12 +11,19 @@
 //! Units: `‖w‖² = ‖f‖² + ‖τ‖²` mixes force and torque, so the number depends on the length unit
 //! and on the torque origin (the body origin of `K`); it is *not* frame-invariant, unlike `Q`.
 //! Use it to compare grasps in one fixed frame (e.g. in the workpiece's CAD frame).
+//!
+//! Computed scale-free: `C` is formed in the force unit of `K` (`C·2^f`, see `units.rs`), each
+//! `M_p C` is divided by the power of two of its largest entry before `σ_max` is taken, and the
+//! value is scaled back, so `K → sK` gives exactly `value/s` for powers of two (to rounding
+//! otherwise) and the same worst wrench. A value too large for `f64` is `OutOfRange`.
 use crate::error::Result;
 use crate::geometry::frame::skew;
+use crate::geometry::scale::{ldexp, max_exponent};
 use crate::geometry::vertices::{PlanarVertices, SpatialVertices};
 use crate::stiffness::eigen::{sym2, sym3};
-use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
-use nalgebra::{Matrix2x3, Matrix3x6, Point2, Point3, Vector2, Vector3, Vector6};
+use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness, inverse_spd_in_force_unit};
+use crate::stiffness::units::unrepresentable;
+use nalgebra::{Matrix2x3, Matrix3x6, Point2, Point3, SMatrix, Vector2, Vector3, Vector6};
 
 /// The worst unit wrench of a planar grasp and the displacement it causes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,32 +51,70 @@ pub struct SpatialDeflection {
     pub displacement: Vector3<f64>,
 }
 
+/// One vertex's `B = M_p C` divided by `2^e` (its largest entry's power of two), with `e`.
+struct ScaledMap<const R: usize, const N: usize> {
+    b: SMatrix<f64, R, N>,
+    exponent: i32,
+}
+
+impl<const R: usize, const N: usize> ScaledMap<R, N> {
+    fn new(b: SMatrix<f64, R, N>) -> Self {
+        let exponent = max_exponent(b.iter().copied()).unwrap_or(0);
+        Self {
+            b: b.map(|x| ldexp(x, -exponent)),
+            exponent,
+        }
+    }
+}
+
+/// The worst of the vertices' `(σ_max'' 2^e, index, left singular vector)`, compared exactly.
+fn better(a: (f64, i32), b: (f64, i32)) -> bool {
+    // σ·2^e > σ0·2^e0, both σ in [0, ~4): compare in the smaller exponent.
+    let e = a.1.min(b.1);
+    ldexp(a.0, a.1 - e) > ldexp(b.0, b.1 - e)
+}
+
+/// The deflection from the worst vertex's scaled map: `(value, wrench, displacement)` in the
+/// caller's units, or `OutOfRange` when the value overflows.
+fn finish<const R: usize, const N: usize>(
+    map: &ScaledMap<R, N>,
+    sigma: f64,
+    u: nalgebra::SVector<f64, R>,
+    force: i32,
+) -> Result<(f64, nalgebra::SVector<f64, N>, nalgebra::SVector<f64, R>)> {
+    let value = ldexp(sigma, map.exponent - force);
+    if !value.is_finite() {
+        return Err(unrepresentable("K", "max_deflection", value));
+    }
+    let wrench = (map.b.transpose() * u) / sigma;
+    let displacement = (map.b * wrench).map(|x| ldexp(x, map.exponent - force));
+    Ok((value, wrench, displacement))
+}
+
 /// `max_p σ_max(M_p C)` for a planar grasp (module docs).
 pub fn planar_max_deflection(
     k: &PlanarStiffness,
     vertices: &[Point2<f64>],
 ) -> Result<PlanarDeflection> {
     let verts = PlanarVertices::new(vertices)?;
-    let c = k.compliance();
-    let mut best = (f64::NEG_INFINITY, 0, Vector2::zeros());
+    let (c, force) = inverse_spd_in_force_unit(k.matrix());
+    let map = |p: &Point2<f64>| ScaledMap::new(Matrix2x3::new(1.0, 0.0, -p.y, 0.0, 1.0, p.x) * c);
+    let mut best = ((f64::NEG_INFINITY, 0), 0, Vector2::zeros());
     for (i, p) in verts.points().iter().enumerate() {
-        let m = Matrix2x3::new(1.0, 0.0, -p.y, 0.0, 1.0, p.x);
-        let b = m * c;
-        let (l, u) = sym2(&(b * b.transpose()));
-        if l[1] > best.0 {
-            best = (l[1], i, u[1]);
+        let m = map(p);
+        let (l, u) = sym2(&(m.b * m.b.transpose()));
+        let cand = (l[1].max(0.0).sqrt(), m.exponent);
+        if i == 0 || better(cand, best.0) {
+            best = (cand, i, u[1]);
         }
     }
-    let (l, vertex, u) = best;
-    let value = l.max(0.0).sqrt();
-    let p = verts.points()[vertex];
-    let b = Matrix2x3::new(1.0, 0.0, -p.y, 0.0, 1.0, p.x) * c;
-    let wrench = (b.transpose() * u) / value;
+    let ((sigma, _), vertex, u) = best;
+    let (value, wrench, displacement) = finish(&map(&verts.points()[vertex]), sigma, u, force)?;
     Ok(PlanarDeflection {
         value,
         vertex,
         wrench,
-        displacement: b * wrench,
+        displacement,
     })
 }
 
@@ -87,24 +132,24 @@ pub fn spatial_max_deflection(
     vertices: &[Point3<f64>],
 ) -> Result<SpatialDeflection> {
     let verts = SpatialVertices::new(vertices)?;
-    let c = k.compliance();
-    let mut best = (f64::NEG_INFINITY, 0, Vector3::zeros());
+    let (c, force) = inverse_spd_in_force_unit(k.matrix());
+    let mut best = ((f64::NEG_INFINITY, 0), 0, Vector3::zeros());
     for (i, p) in verts.points().iter().enumerate() {
-        let b = spatial_map(&c, p);
-        let (l, u) = sym3(&(b * b.transpose()));
-        if l[2] > best.0 {
-            best = (l[2], i, u[2]);
+        let m = ScaledMap::new(spatial_map(&c, p));
+        let (l, u) = sym3(&(m.b * m.b.transpose()));
+        let cand = (l[2].max(0.0).sqrt(), m.exponent);
+        if i == 0 || better(cand, best.0) {
+            best = (cand, i, u[2]);
         }
     }
-    let (l, vertex, u) = best;
-    let value = l.max(0.0).sqrt();
-    let b = spatial_map(&c, &verts.points()[vertex]);
-    let wrench = (b.transpose() * u) / value;
+    let ((sigma, _), vertex, u) = best;
+    let map = ScaledMap::new(spatial_map(&c, &verts.points()[vertex]));
+    let (value, wrench, displacement) = finish(&map, sigma, u, force)?;
     Ok(SpatialDeflection {
         value,
         vertex,
         wrench,
-        displacement: b * wrench,
+        displacement,
     })
 }
 

@@ -5,9 +5,16 @@
 //! to the displacements `V = {(v, ω): v = −K11⁻¹ K12 ω}` (eq. 5) that cause a pure reaction
 //! torque. `K_V` is a Schur complement: it is formed with a Cholesky factorisation of `K11`,
 //! never an explicit inverse.
+//!
+//! Everything is computed on `K'`, the matrix in the force and length units in which it is of
+//! order one (`units.rs`), and scaled back: σ by the stiffness unit, μ by the rotational one,
+//! centres, axis points and pitches by the length unit. The answers are therefore homogeneous
+//! in the caller's units (exactly so for powers of two), and an answer too large for `f64` is an
+//! `OutOfRange` error, never an infinity.
 use crate::error::{GraspqError, Result};
 use crate::stiffness::eigen::{normalise_sign3, sym2, sym3};
 use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
+use crate::stiffness::units::{StiffnessUnits, finite};
 use nalgebra::{Matrix3, Point2, Point3, Vector2, Vector3};
 
 /// Semi-axis lengths of the frame-invariant sections and projections of the unit-energy level
@@ -68,27 +75,63 @@ impl PlanarPrincipal {
     }
 }
 
-/// LBR Definition 1 and eq. 7 for a planar grasp.
-pub fn planar_principal(k: &PlanarStiffness) -> Result<PlanarPrincipal> {
-    let k11 = k.k11();
-    let k12 = k.k12();
+/// Definition 1 of a planar grasp in the units of `K'` (module docs): `σ'`, their directions,
+/// `μ'` and `x' = K11'⁻¹ K12'` (a length in the unit `2^ℓ`).
+pub(crate) struct PlanarCore {
+    pub units: StiffnessUnits,
+    pub sigma: [f64; 2],
+    pub sigma_directions: [Vector2<f64>; 2],
+    pub mu: f64,
+    pub x: Vector2<f64>,
+}
+
+pub(crate) fn planar_core(k: &PlanarStiffness) -> Result<PlanarCore> {
+    let units = StiffnessUnits::of(k.matrix());
+    let kn = PlanarStiffness::trusted(&units.normalise(k.matrix()));
+    let (k11, k12) = (kn.k11(), kn.k12());
     let ch = k11
         .cholesky()
-        .ok_or_else(|| block_not_pd("K11", k11.determinant()))?;
+        .ok_or_else(|| block_not_pd("K11", k.k11().determinant()))?;
     let x = ch.solve(&k12); // K11⁻¹ K12
-    let mu = k.k22() - k12.dot(&x);
+    let mu = kn.k22() - k12.dot(&x);
     if mu.is_nan() || mu <= 0.0 {
-        return Err(block_not_pd("K_V", mu));
+        return Err(block_not_pd("K_V", units.rotational(mu)));
     }
-    let (sigma, dirs) = sym2(&k11);
-    // J x = (x_y, −x_x).
-    let center = Point2::new(x.y, -x.x);
-    Ok(PlanarPrincipal {
+    let (sigma, sigma_directions) = sym2(&k11);
+    Ok(PlanarCore {
+        units,
         sigma,
-        sigma_directions: dirs,
+        sigma_directions,
         mu,
-        v: -x,
-        center,
+        x,
+    })
+}
+
+/// LBR Definition 1 and eq. 7 for a planar grasp.
+pub fn planar_principal(k: &PlanarStiffness) -> Result<PlanarPrincipal> {
+    let c = planar_core(k)?;
+    let u = c.units;
+    let [s1, s2, mu] = finite(
+        "K",
+        "principal stiffness",
+        [
+            u.stiffness(c.sigma[0]),
+            u.stiffness(c.sigma[1]),
+            u.rotational(c.mu),
+        ],
+    )?;
+    let [x, y] = finite(
+        "K",
+        "centre of compliance",
+        [u.length(c.x.x), u.length(c.x.y)],
+    )?;
+    Ok(PlanarPrincipal {
+        sigma: [s1, s2],
+        sigma_directions: c.sigma_directions,
+        mu,
+        v: -Vector2::new(x, y),
+        // J x = (x_y, −x_x).
+        center: Point2::new(y, -x),
     })
 }
 
@@ -125,8 +168,10 @@ impl SpatialPrincipal {
     }
 }
 
-/// The parts of Definition 1 the quality measure needs: `A = −K11⁻¹ K12`, `K_V` and `eig(K11)`.
+/// The parts of Definition 1 the quality measure needs, in the units of `K'` (module docs):
+/// `A = −K11⁻¹ K12` (lengths), `K_V` and `eig(K11)`.
 pub(crate) struct SpatialCore {
+    pub units: StiffnessUnits,
     pub a: Matrix3<f64>,
     pub kv: Matrix3<f64>,
     pub sigma: [f64; 3],
@@ -134,16 +179,18 @@ pub(crate) struct SpatialCore {
 }
 
 pub(crate) fn spatial_core(k: &SpatialStiffness) -> Result<SpatialCore> {
-    let k11 = k.k11();
-    let k12 = k.k12();
+    let units = StiffnessUnits::of(k.matrix());
+    let kn = SpatialStiffness::trusted(&units.normalise(k.matrix()));
+    let (k11, k12) = (kn.k11(), kn.k12());
     let ch = k11
         .cholesky()
-        .ok_or_else(|| block_not_pd("K11", k11.determinant()))?;
+        .ok_or_else(|| block_not_pd("K11", k.k11().determinant()))?;
     let a = -ch.solve(&k12);
-    let kv = k.k22() + k12.transpose() * a;
-    let kv = (kv + kv.transpose()) * 0.5;
+    let kv = kn.k22() + k12.transpose() * a;
+    let kv = kv * 0.5 + kv.transpose() * 0.5;
     let (sigma, sigma_directions) = sym3(&k11);
     Ok(SpatialCore {
+        units,
         a,
         kv,
         sigma,
@@ -151,32 +198,52 @@ pub(crate) fn spatial_core(k: &SpatialStiffness) -> Result<SpatialCore> {
     })
 }
 
+fn finite3(quantity: &str, v: Vector3<f64>) -> Result<Vector3<f64>> {
+    finite("K", quantity, [v.x, v.y, v.z]).map(Vector3::from)
+}
+
 /// LBR Definition 1 and section III-B for a spatial grasp.
 pub fn spatial_principal(k: &SpatialStiffness) -> Result<SpatialPrincipal> {
     let core = spatial_core(k)?;
+    let u = core.units;
     let (mu, omega) = sym3(&core.kv);
     if mu[0].is_nan() || mu[0] <= 0.0 {
-        return Err(block_not_pd("K_V", mu[0]));
+        return Err(block_not_pd("K_V", u.rotational(mu[0])));
     }
-    let v = omega.map(|w| core.a * w);
+    let length = |v: Vector3<f64>| v.map(|x| u.length(x));
+    let mut v = [Vector3::zeros(); 3];
     let mut pitch = [0.0; 3];
     let mut axis_point = [Point3::origin(); 3];
     let mut translation_axis_point = [Point3::origin(); 3];
     let mut translation_pitch = [0.0; 3];
     for i in 0..3 {
-        pitch[i] = v[i].dot(&omega[i]);
-        axis_point[i] = Point3::from(omega[i].cross(&v[i]));
+        let vi = core.a * omega[i];
+        v[i] = finite3("rotational screw", length(vi))?;
+        [pitch[i]] = finite("K", "rotational pitch", [u.length(vi.dot(&omega[i]))])?;
+        axis_point[i] = Point3::from(finite3(
+            "rotational screw axis",
+            length(omega[i].cross(&vi)),
+        )?);
         let f = core.sigma_directions[i];
         let tau = -core.a.transpose() * f; // K12ᵀ K11⁻¹ f
-        translation_axis_point[i] = Point3::from(f.cross(&tau));
-        translation_pitch[i] = f.dot(&tau);
+        translation_axis_point[i] =
+            Point3::from(finite3("translational screw axis", length(f.cross(&tau)))?);
+        [translation_pitch[i]] = finite("K", "translational pitch", [u.length(f.dot(&tau))])?;
     }
     Ok(SpatialPrincipal {
-        sigma: core.sigma,
+        sigma: finite(
+            "K",
+            "principal stiffness",
+            core.sigma.map(|s| u.stiffness(s)),
+        )?,
         sigma_directions: core.sigma_directions.map(normalise_sign3),
         translation_axis_point,
         translation_pitch,
-        mu,
+        mu: finite(
+            "K",
+            "principal rotational stiffness",
+            mu.map(|m| u.rotational(m)),
+        )?,
         omega,
         v,
         pitch,

@@ -18,13 +18,22 @@
 //! `E` of the eigenspace, in closed form. The first direction of the cluster is that maximiser;
 //! the next is the maximiser over the orthogonal complement within the eigenspace, and so on.
 //! The reported `μ_eq,min` is thus the minimum over the whole eigenspace.
+//!
+//! **Units.** `σ`, `μ` and the screw axes come from `K'`, the matrix in units in which it is of
+//! order one (see [`crate::stiffness::principal`]); distances are measured in a second power-of-two
+//! unit `2^g`, the size of the largest coordinate among the vertices and the centre (or axes),
+//! so `ρ_max²` can neither overflow nor underflow. Every answer is then scaled back exactly:
+//! under `K → sK` the stiffnesses scale by `s`; under lengths `× λ`, `σ, μ_eq, Q → /λ`,
+//! `μ → λμ`, `ρ_max`, centres and pitches `→ λ·`. Answers too large for `f64` are `OutOfRange`.
 use crate::error::{GraspqError, Result};
 use crate::geometry::frame::skew;
+use crate::geometry::scale::{ldexp, max_exponent, pow2};
 use crate::geometry::screw::ScrewAxis;
 use crate::geometry::vertices::{PlanarVertices, SpatialVertices};
 use crate::stiffness::eigen::{normalise_sign3, sym2, sym3};
 use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
-use crate::stiffness::principal::{planar_principal, spatial_core};
+use crate::stiffness::principal::{planar_core, spatial_core};
+use crate::stiffness::units::{finite, unrepresentable};
 use nalgebra::{Matrix2, Matrix3, Point2, Point3, Vector3};
 
 /// Two rotational stiffnesses closer than this fraction of the largest count as repeated.
@@ -78,6 +87,34 @@ fn limiting(sigma_min: f64, mu_eq_min: f64) -> (f64, Limiting) {
     }
 }
 
+/// The measuring unit `2^g` for distances (module docs): the largest of the given binary
+/// exponents (vertices; centre or axes in the caller's unit), clamped so that `2^−g` is a
+/// nonzero `f64` and no normal coordinate becomes infinite.
+fn measuring_exponent(exponents: [Option<i32>; 2]) -> i32 {
+    exponents
+        .into_iter()
+        .flatten()
+        .max()
+        .unwrap_or(0)
+        .clamp(-1022, 1074)
+}
+
+/// `μ_eq = μ / d²` in the caller's units, from `μ'` (unit `2^{f+ℓ}`) and `d''²` (unit `2^{2g}`).
+fn equivalent(i: usize, mu: f64, d2: f64, rotational_exponent: i32, g: i32) -> Result<f64> {
+    let m = ldexp(mu / d2, rotational_exponent - 2 * g);
+    if d2 > 0.0 && m.is_finite() {
+        Ok(m)
+    } else if d2 > 0.0 {
+        Err(unrepresentable(
+            "vertices",
+            "equivalent rotational stiffness μ_eq",
+            m,
+        ))
+    } else {
+        Err(degenerate_extent(i, ldexp(d2, 2 * g)))
+    }
+}
+
 fn degenerate_extent(i: usize, d2: f64) -> GraspqError {
     GraspqError::Degenerate {
         item: "vertices".into(),
@@ -93,20 +130,36 @@ fn degenerate_extent(i: usize, d2: f64) -> GraspqError {
 /// Errors: `Empty`/`NonFinite`/`Degenerate` vertex sets (see [`PlanarVertices::new`]).
 pub fn planar_quality(k: &PlanarStiffness, vertices: &[Point2<f64>]) -> Result<PlanarQuality> {
     let verts = PlanarVertices::new(vertices)?;
-    let p = planar_principal(k)?;
-    let (farthest_vertex, rho2) = verts.farthest_from_point(&p.center);
-    let mu_eq = p.mu / rho2;
-    if !mu_eq.is_finite() {
-        return Err(degenerate_extent(0, rho2));
-    }
-    let (q, limiting) = limiting(p.sigma[0], mu_eq);
+    let c = planar_core(k)?;
+    let u = c.units;
+    let centre = Point2::new(c.x.y, -c.x.x); // J x (eq. 7), unit 2^ℓ
+    let [cx, cy] = finite(
+        "K",
+        "centre of compliance",
+        centre.coords.map(|x| u.length(x)).into(),
+    )?;
+    let centre_exponent = max_exponent([centre.x, centre.y]).map(|e| e + u.length);
+    let g = measuring_exponent([verts.max_exponent(), centre_exponent]);
+    let cg = centre.map(|x| ldexp(x, u.length - g));
+    let (farthest_vertex, rho2) = verts.farthest_from_point_scaled(&cg, pow2(-g));
+    let mu_eq = equivalent(0, c.mu, rho2, u.force + u.length, g)?;
+    let [s1, s2, mu] = finite(
+        "K",
+        "principal stiffness",
+        [
+            u.stiffness(c.sigma[0]),
+            u.stiffness(c.sigma[1]),
+            u.rotational(c.mu),
+        ],
+    )?;
+    let (q, limiting) = limiting(s1, mu_eq);
     Ok(PlanarQuality {
         q,
-        sigma: p.sigma,
-        mu: p.mu,
+        sigma: [s1, s2],
+        mu,
         mu_eq,
-        rho_max: rho2.sqrt(),
-        center: p.center,
+        rho_max: ldexp(rho2.sqrt(), g),
+        center: Point2::new(cx, cy),
         limiting,
         farthest_vertex,
     })
@@ -142,15 +195,17 @@ fn deflection_map(a: &Matrix3<f64>, p: &Point3<f64>) -> Matrix3<f64> {
     a - skew(&p.coords)
 }
 
-/// The unit vector of span(`basis[..m]`) with the largest deflection over the vertices.
+/// The unit vector of span(`basis[..m]`) with the largest deflection over the vertices, all
+/// lengths (`a` and the vertices times `factor`) in one unit.
 fn worst_direction(
     a: &Matrix3<f64>,
     verts: &SpatialVertices<'_>,
+    factor: f64,
     basis: &[Vector3<f64>],
 ) -> Vector3<f64> {
     let mut best = (f64::NEG_INFINITY, basis[0]);
     for p in verts.points() {
-        let m = deflection_map(a, p);
+        let m = deflection_map(a, &(p * factor));
         let g = m.transpose() * m;
         let cand = match basis.len() {
             2 => {
@@ -197,26 +252,34 @@ fn complement(w: &Vector3<f64>) -> [Vector3<f64>; 2] {
 pub fn spatial_quality(k: &SpatialStiffness, vertices: &[Point3<f64>]) -> Result<SpatialQuality> {
     let verts = SpatialVertices::new(vertices)?;
     let core = spatial_core(k)?;
+    let u = core.units;
     let (mu, mut omega) = sym3(&core.kv);
     if mu[0].is_nan() || mu[0] <= 0.0 {
         return Err(GraspqError::NotPositiveDefinite {
             item: "K_V".into(),
             index: 0,
-            value: mu[0],
+            value: u.rotational(mu[0]),
         });
     }
+    // The measuring unit 2^g covers the vertices and every axis point ω × Aω and pitch ω·Aω
+    // (|Aω| < 3·2^{e+1} for the largest entry 2^e of A, in the unit 2^ℓ).
+    let axes_exponent = max_exponent(core.a.iter().copied()).map(|e| e + u.length + 3);
+    let g = measuring_exponent([verts.max_exponent(), axes_exponent]);
+    let factor = pow2(-g);
+    let a = core.a.map(|x| ldexp(x, u.length - g));
     // Resolve repeated eigenvalues to the worst case over the eigenspace.
     let tol = REPEATED_TOLERANCE * mu[2];
     let gap01 = mu[1] - mu[0] <= tol;
     let gap12 = mu[2] - mu[1] <= tol;
     if gap01 && gap12 {
-        let w0 = worst_direction(&core.a, &verts, &[Vector3::x(), Vector3::y(), Vector3::z()]);
+        let xyz = [Vector3::x(), Vector3::y(), Vector3::z()];
+        let w0 = worst_direction(&a, &verts, factor, &xyz);
         let c = complement(&w0);
-        let w1 = worst_direction(&core.a, &verts, &c);
+        let w1 = worst_direction(&a, &verts, factor, &c);
         omega = [w0, w1, normalise_sign3(w0.cross(&w1))];
     } else if gap01 || gap12 {
         let (i, j) = if gap01 { (0, 1) } else { (1, 2) };
-        let w = worst_direction(&core.a, &verts, &[omega[i], omega[j]]);
+        let w = worst_direction(&a, &verts, factor, &[omega[i], omega[j]]);
         let other = omega[i] + omega[j] - w * w.dot(&(omega[i] + omega[j]));
         let other = if other.norm() > 0.5 {
             other.normalize()
@@ -233,25 +296,38 @@ pub fn spatial_quality(k: &SpatialStiffness, vertices: &[Point3<f64>]) -> Result
     let mut axis_point = [Point3::origin(); 3];
     let mut farthest_vertex = [0; 3];
     for i in 0..3 {
-        let v = core.a * omega[i];
+        let v = a * omega[i];
         let axis = ScrewAxis::of_twist(&v, &omega[i]).ok_or_else(|| degenerate_extent(i, 0.0))?;
-        let (idx, rho2) = verts.farthest_from_axis(&axis);
+        let (idx, rho2) = verts.farthest_from_axis_scaled(&axis, factor);
         let d2 = rho2 + axis.pitch * axis.pitch;
-        let m = mu[i] / d2;
-        if !m.is_finite() {
-            return Err(degenerate_extent(i, d2));
-        }
-        mu_eq[i] = m;
-        rho_max[i] = rho2.sqrt();
-        pitch[i] = axis.pitch;
-        axis_point[i] = axis.point;
+        mu_eq[i] = equivalent(i, mu[i], d2, u.force + u.length, g)?;
+        rho_max[i] = ldexp(rho2.sqrt(), g);
+        [pitch[i]] = finite("K", "rotational pitch", [ldexp(axis.pitch, g)])?;
+        axis_point[i] = Point3::from(
+            finite(
+                "K",
+                "rotational screw axis",
+                axis.point.coords.map(|x| ldexp(x, g)).into(),
+            )
+            .map(Vector3::from)?,
+        );
         farthest_vertex[i] = idx;
     }
+    let sigma = finite(
+        "K",
+        "principal stiffness",
+        core.sigma.map(|s| u.stiffness(s)),
+    )?;
+    let mu = finite(
+        "K",
+        "principal rotational stiffness",
+        mu.map(|m| u.rotational(m)),
+    )?;
     let mu_eq_min = mu_eq.iter().copied().fold(f64::INFINITY, f64::min);
-    let (q, limiting) = limiting(core.sigma[0], mu_eq_min);
+    let (q, limiting) = limiting(sigma[0], mu_eq_min);
     Ok(SpatialQuality {
         q,
-        sigma: core.sigma,
+        sigma,
         mu,
         mu_eq,
         rho_max,
