@@ -14,7 +14,28 @@
 //!
 //! The stiffness grows with the preload as `F^{1/3}` (zero at zero preload: an unloaded Hertz
 //! contact has no linear stiffness). Use it as `k_n` of a linear-spring model.
+//!
+//! **Units.** The formulas are homogeneous: with moduli in force/length², radii in lengths and
+//! the preload a force, `k` is a force/length, `δ` and `a` lengths. They are evaluated so that
+//! no intermediate overflows (`E*²` of a modulus of 1e200 would): `E*` and `R` as harmonic
+//! sums of inputs divided by their largest power of two, the cube roots on mantissas with
+//! exponents that are multiples of three (exact). An answer too large for `f64` is `OutOfRange`.
 use crate::error::{GraspqError, Result};
+use crate::geometry::scale::{exponent, ldexp, max_exponent};
+
+/// `1 / Σ a_i / x_i` computed with the `x_i` divided by the power of two of the largest finite
+/// one (exact), so that no quotient overflows; `x_i` may be `±∞` (contributing nothing).
+fn harmonic(terms: [(f64, f64); 2]) -> f64 {
+    let m = max_exponent(terms.iter().map(|t| t.1).filter(|x| x.is_finite())).unwrap_or(0);
+    let sum: f64 = terms.iter().map(|(a, x)| a / ldexp(*x, -m)).sum();
+    ldexp(1.0 / sum, m)
+}
+
+/// `x = m · 2^{3i}` with `m ∈ [1, 8)`, for finite `x > 0`: `∛x = ∛m · 2^i` exactly.
+fn split3(x: f64) -> (f64, i32) {
+    let i = exponent(x).unwrap_or(0).div_euclid(3);
+    (ldexp(x, -3 * i), i)
+}
 
 /// Elastic properties and curvature of one body at the contact.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,22 +131,50 @@ pub fn hertz_contact(preload: f64, body1: &HertzBody, body2: &HertzBody) -> Resu
     }
     check_body(0, body1)?;
     check_body(1, body2)?;
-    let inv_e = (1.0 - body1.poisson_ratio.powi(2)) / body1.young_modulus
-        + (1.0 - body2.poisson_ratio.powi(2)) / body2.young_modulus;
-    let e_star = 1.0 / inv_e;
-    let curvature = 1.0 / body1.radius + 1.0 / body2.radius;
-    if curvature.is_nan() || curvature <= 0.0 {
+    let e_star = harmonic([
+        (1.0 - body1.poisson_ratio.powi(2), body1.young_modulus),
+        (1.0 - body2.poisson_ratio.powi(2), body2.young_modulus),
+    ]);
+    let r = harmonic([(1.0, body1.radius), (1.0, body2.radius)]);
+    if r.is_nan() || r <= 0.0 || r == f64::INFINITY {
+        // Curvature 1/R1 + 1/R2 ≤ 0 (r = ∞: exactly zero).
         return Err(out_of_range(
             "radius",
             0,
             "1/R1 + 1/R2 > 0 (a convex contact)",
-            curvature,
+            1.0 / body1.radius + 1.0 / body2.radius,
         ));
     }
-    let r = 1.0 / curvature;
-    let stiffness = (6.0 * e_star * e_star * r * preload).cbrt();
-    let contact_radius = (3.0 * preload * r / (4.0 * e_star)).cbrt();
-    let approach = contact_radius * contact_radius / r;
+    if !(e_star > 0.0 && e_star.is_finite()) {
+        return Err(out_of_range(
+            "young_modulus",
+            0,
+            "of a magnitude whose effective modulus E* is a finite, nonzero f64",
+            e_star,
+        ));
+    }
+    let (stiffness, contact_radius, approach) = if preload == 0.0 {
+        (0.0, 0.0, 0.0)
+    } else {
+        let ((em, ie), (rm, ir), (fm, i_f)) = (split3(e_star), split3(r), split3(preload));
+        let stiffness = ldexp((6.0 * em * em * rm * fm).cbrt(), 2 * ie + ir + i_f);
+        let am = (3.0 * fm * rm / (4.0 * em)).cbrt();
+        let ia = i_f + ir - ie;
+        // δ = a²/R = (a_m²/r_m) 2^{2 i_a − 3 i_r}.
+        (
+            stiffness,
+            ldexp(am, ia),
+            ldexp(am * am / rm, 2 * ia - 3 * ir),
+        )
+    };
+    if !(stiffness.is_finite() && approach.is_finite() && contact_radius.is_finite()) {
+        return Err(out_of_range(
+            "preload",
+            0,
+            "of a magnitude whose contact stiffness and approach are finite f64",
+            preload,
+        ));
+    }
     Ok(HertzContact {
         stiffness,
         approach,

@@ -9,8 +9,10 @@
 //! combination of normals does not positively span the plane, so there is no equilibrium.
 use crate::error::{GraspqError, Result};
 use crate::geometry::frame::PlanarFrameChange;
+use crate::geometry::scale::{ldexp, max_exponent};
 use crate::stiffness::matrix::PlanarStiffness;
 use crate::stiffness::springs::unit_normal;
+use crate::stiffness::units::unrepresentable;
 use nalgebra::{Matrix2, Matrix3, Point2, Vector2};
 
 /// Edge lines closer to parallel than this (`|n_i × n_j|`) make the triplet degenerate.
@@ -96,6 +98,10 @@ pub fn three_finger_polygon_stiffness(
     let r = positive("finger_radius", 0, finger_radius, false)?;
 
     // Triangle vertex i = intersection of the lines j, l (the two other than i).
+    // Lengths in the unit 2^e of the largest coordinate (exact), restored at the end: the
+    // triangle's sides can neither overflow nor underflow, and the result is homogeneous.
+    let e = max_exponent(edge_points.iter().flat_map(|p| [p.x, p.y])).unwrap_or(0);
+    let edge_points = edge_points.map(|p| p.map(|x| ldexp(x, -e)));
     let c: [f64; 3] = std::array::from_fn(|i| n[i].dot(&edge_points[i].coords));
     let mut triangle = [Point2::origin(); 3];
     let mut sines = [0.0; 3];
@@ -123,7 +129,13 @@ pub fn three_finger_polygon_stiffness(
     let circumradius = side / (2.0 * sines[0]);
     let scale = (triangle[0] - triangle[1]).norm().max(side);
     let mut zeta = sines.iter().product::<f64>() / sines.iter().sum::<f64>();
-    if scale > 1e-12 * (1.0 + edge_points[0].coords.norm()) {
+    // The triangle's orientation is meaningful only when it is resolved against the size of the
+    // coordinates it was computed from (a relative test: no length unit enters).
+    let reach = edge_points
+        .iter()
+        .map(|p| p.coords.amax())
+        .fold(0.0_f64, f64::max);
+    if scale > 1e-12 * reach {
         let side_of: [f64; 3] = std::array::from_fn(|i| n[i].dot(&(triangle[i] - edge_points[i])));
         if side_of.iter().all(|&s| s < 0.0) {
             zeta = -zeta;
@@ -131,13 +143,30 @@ pub fn three_finger_polygon_stiffness(
             return Err(GraspqError::Degenerate {
                 item: "normals".into(),
                 reason: format!(
-                    "the inward normals do not positively span the plane (signed distances of the opposite triangle vertices: {side_of:?}): no equilibrium"
+                    "the inward normals do not positively span the plane (signed distances of the opposite triangle vertices: {:?}): no equilibrium",
+                    side_of.map(|x| ldexp(x, e))
                 ),
             });
         }
     }
-    let mu = f_total * (2.0 * circumradius * zeta + r);
+    let mu = ldexp(f_total * (2.0 * circumradius * zeta + ldexp(r, -e)), e);
+    let circumradius = ldexp(circumradius, e);
+    let triangle = triangle.map(|p| p.map(|x| ldexp(x, e)));
+    if !mu.is_finite() {
+        return Err(unrepresentable(
+            "f_total",
+            "rotational stiffness μ = f_T (2aζ + r)",
+            mu,
+        ));
+    }
     let k11: Matrix2<f64> = (0..3).map(|i| n[i] * n[i].transpose() * k[i]).sum();
+    if let Some(&bad) = k11.iter().find(|x| !x.is_finite()) {
+        return Err(unrepresentable(
+            "k",
+            "translational stiffness Σ k n nᵀ",
+            bad,
+        ));
+    }
     let matrix = Matrix3::new(
         k11[(0, 0)],
         k11[(0, 1)],

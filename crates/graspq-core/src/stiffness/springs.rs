@@ -16,8 +16,17 @@
 //! (`NonFinite`), normals within [`NORMAL_TOLERANCE`] of unit length (normalised, else
 //! `NotUnit` — a zero normal included), stiffnesses `≥ 0` (`OutOfRange`). A stiffness slice may
 //! have length 1 to apply one value to every contact.
+//!
+//! **Units.** The sum is formed with the stiffnesses divided by the power of two of the largest
+//! one and the points by that of the largest coordinate (exact), and the blocks are scaled back
+//! (`K11` by the stiffness unit, `K12` by it times the length unit, `K22` by it times the length
+//! unit squared), so `k_i r_i²` can neither overflow nor underflow on the way, and the result is
+//! exactly homogeneous under power-of-two changes of unit. A matrix too large for `f64` is
+//! `OutOfRange`.
 use crate::error::{GraspqError, Result};
-use nalgebra::{Matrix3, Matrix6, Point2, Point3, Vector2, Vector3, Vector6};
+use crate::geometry::scale::{ldexp, max_exponent};
+use crate::stiffness::units::{StiffnessUnits, unrepresentable};
+use nalgebra::{Matrix3, Matrix6, Point2, Point3, SMatrix, Vector2, Vector3, Vector6};
 
 /// Accepted relative deviation of a normal's length from 1 (within it, normals are normalised).
 pub const NORMAL_TOLERANCE: f64 = 1e-6;
@@ -101,6 +110,30 @@ fn check_counts(n: usize, normals: usize, kn: usize, kt: Option<usize>) -> Resul
     Ok(())
 }
 
+/// The units in which to sum: stiffness unit `2^s` (largest stiffness used), length unit `2^l`
+/// (largest coordinate), as [`StiffnessUnits`] `{force: s + l, length: l}`.
+fn sum_units(ks: [&[f64]; 2], coords: impl Iterator<Item = f64>) -> StiffnessUnits {
+    let s = max_exponent(ks.into_iter().flatten().copied()).unwrap_or(0);
+    let l = max_exponent(coords).unwrap_or(0);
+    StiffnessUnits {
+        force: s + l,
+        length: l,
+    }
+}
+
+/// The summed `K'` back in the caller's units; `OutOfRange` if an entry overflows.
+fn restored<const N: usize>(
+    units: &StiffnessUnits,
+    kn: &SMatrix<f64, N, N>,
+    kn_name: &str,
+) -> Result<SMatrix<f64, N, N>> {
+    let k = units.restore(kn);
+    match k.iter().find(|x| !x.is_finite()) {
+        Some(&bad) => Err(unrepresentable(kn_name, "stiffness matrix", bad)),
+        None => Ok(k),
+    }
+}
+
 fn cross2(r: &Vector2<f64>, n: &Vector2<f64>) -> f64 {
     r.x * n.y - r.y * n.x
 }
@@ -113,21 +146,33 @@ fn planar(
     kn_name: &str,
 ) -> Result<Matrix3<f64>> {
     check_counts(points.len(), normals.len(), kn.len(), kt.map(<[f64]>::len))?;
-    let mut k = Matrix3::zeros();
     for (i, (p, n)) in points.iter().zip(normals).enumerate() {
         finite("points", 2 * i, p.x)?;
         finite("points", 2 * i + 1, p.y)?;
+        unit_normal("normals", i, n)?;
+        stiffness_at(kn_name, kn, i)?;
+        if let Some(kt) = kt {
+            stiffness_at("kt", kt, i)?;
+        }
+    }
+    let units = sum_units(
+        [kn, kt.unwrap_or(&[])],
+        points.iter().flat_map(|p| [p.x, p.y]),
+    );
+    let (ks, ls) = (units.length - units.force, -units.length);
+    let mut k = Matrix3::zeros();
+    for (i, (p, n)) in points.iter().zip(normals).enumerate() {
         let n = unit_normal("normals", i, n)?;
-        let r = p.coords;
+        let r = p.coords.map(|x| ldexp(x, ls));
         let phi = Vector3::new(n.x, n.y, cross2(&r, &n));
-        k += phi * phi.transpose() * stiffness_at(kn_name, kn, i)?;
+        k += phi * phi.transpose() * ldexp(stiffness_at(kn_name, kn, i)?, ks);
         if let Some(kt) = kt {
             let t = Vector2::new(-n.y, n.x);
             let psi = Vector3::new(t.x, t.y, cross2(&r, &t));
-            k += psi * psi.transpose() * stiffness_at("kt", kt, i)?;
+            k += psi * psi.transpose() * ldexp(stiffness_at("kt", kt, i)?, ks);
         }
     }
-    Ok(k)
+    restored(&units, &k, kn_name)
 }
 
 /// Two unit tangents completing `n` to an orthonormal frame.
@@ -156,24 +201,36 @@ fn spatial(
     kn_name: &str,
 ) -> Result<Matrix6<f64>> {
     check_counts(points.len(), normals.len(), kn.len(), kt.map(<[f64]>::len))?;
-    let mut k = Matrix6::zeros();
     for (i, (p, n)) in points.iter().zip(normals).enumerate() {
         for j in 0..3 {
             finite("points", 3 * i + j, p[j])?;
         }
-        let n = unit_normal("normals", i, n)?;
-        let r = p.coords;
-        let phi = screw(&r, &n);
-        k += phi * phi.transpose() * stiffness_at(kn_name, kn, i)?;
+        unit_normal("normals", i, n)?;
+        stiffness_at(kn_name, kn, i)?;
         if let Some(kt) = kt {
-            let kti = stiffness_at("kt", kt, i)?;
+            stiffness_at("kt", kt, i)?;
+        }
+    }
+    let units = sum_units(
+        [kn, kt.unwrap_or(&[])],
+        points.iter().flat_map(|p| [p.x, p.y, p.z]),
+    );
+    let (ks, ls) = (units.length - units.force, -units.length);
+    let mut k = Matrix6::zeros();
+    for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+        let n = unit_normal("normals", i, n)?;
+        let r = p.coords.map(|x| ldexp(x, ls));
+        let phi = screw(&r, &n);
+        k += phi * phi.transpose() * ldexp(stiffness_at(kn_name, kn, i)?, ks);
+        if let Some(kt) = kt {
+            let kti = ldexp(stiffness_at("kt", kt, i)?, ks);
             for t in tangents(&n) {
                 let psi = screw(&r, &t);
                 k += psi * psi.transpose() * kti;
             }
         }
     }
-    Ok(k)
+    restored(&units, &k, kn_name)
 }
 
 /// `Σ k_n φφᵀ + k_t ψψᵀ` for planar linear-spring contacts (LBR Example 1's formula, from [3]).
