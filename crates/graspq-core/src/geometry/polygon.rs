@@ -10,7 +10,16 @@
 //! not all collinear, and no two edges crossing or touching other than adjacent edges at their
 //! shared vertex (the polygon is *simple*). Collinear consecutive edges (a vertex with a straight
 //! angle) are allowed.
+//!
+//! **Units.** Every test and every derived quantity (edge directions and lengths, convexity,
+//! hull, geometric centre, area) is computed in the polygon's [`LocalFrame2`]: coordinates
+//! relative to its bounding-box centre, in a power-of-two unit near its size. There all
+//! tolerances are relative by construction and nothing cancels or overflows, so a polygon
+//! shifted by 1e6 or scaled by 1e±200 is validated exactly as the original (a shoelace area of
+//! raw coordinates lost the shape to cancellation, and the area of a huge polygon overflowed, so
+//! both were called collinear).
 use crate::error::{GraspqError, Result};
+use crate::geometry::scale::{LocalFrame2, ldexp};
 use nalgebra::{Point2, Vector2};
 
 /// One edge of a [`Polygon`], in the caller's indexing.
@@ -42,22 +51,27 @@ impl PolygonEdge {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polygon {
     vertices: Vec<Point2<f64>>,
+    /// The vertices in `frame` (bounding box centred, size of order one).
+    local: Vec<Point2<f64>>,
+    frame: LocalFrame2,
     input_ccw: bool,
-    scale: f64,
+    /// Bounding-box diagonal in `frame`'s unit.
+    local_scale: f64,
 }
 
 fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {
     a.x * b.y - a.y * b.x
 }
 
-/// Signed area of the closed vertex loop (shoelace formula): positive when counter-clockwise.
+/// Signed area of the closed vertex loop (shoelace formula, about vertex 0 so that a distant
+/// origin does not cancel the shape away): positive when counter-clockwise.
 pub fn signed_area(v: &[Point2<f64>]) -> f64 {
     let n = v.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (v[i], v[(i + 1) % n]);
-            a.x * b.y - a.y * b.x
-        })
+    if n == 0 {
+        return 0.0;
+    }
+    (1..n.saturating_sub(1))
+        .map(|i| cross(v[i] - v[0], v[i + 1] - v[0]))
         .sum::<f64>()
         / 2.0
 }
@@ -120,8 +134,17 @@ impl Polygon {
                 reason: format!("a polygon needs at least 3 vertices, got {n}"),
             });
         }
-        let (mut lo, mut hi) = (vertices[0], vertices[0]);
-        for p in vertices {
+        let coincide = |i: usize, j: usize| GraspqError::Degenerate {
+            item: "vertices".into(),
+            reason: format!(
+                "vertices {i} and {j} coincide at ({}, {}): repeated vertex",
+                vertices[i].x, vertices[i].y
+            ),
+        };
+        let frame = LocalFrame2::of_points(vertices).ok_or_else(|| coincide(0, 1))?;
+        let local: Vec<Point2<f64>> = vertices.iter().map(|p| frame.to_local(p)).collect();
+        let (mut lo, mut hi) = (local[0], local[0]);
+        for p in &local {
             lo = lo.inf(p);
             hi = hi.sup(p);
         }
@@ -129,41 +152,36 @@ impl Polygon {
         let tol = 1e-12 * scale;
         for i in 0..n {
             for j in i + 1..n {
-                if (vertices[i] - vertices[j]).norm() <= tol {
-                    return Err(GraspqError::Degenerate {
-                        item: "vertices".into(),
-                        reason: format!(
-                            "vertices {i} and {j} coincide at ({}, {}): repeated vertex",
-                            vertices[i].x, vertices[i].y
-                        ),
-                    });
+                if (local[i] - local[j]).norm() <= tol {
+                    return Err(coincide(i, j));
                 }
             }
         }
         // All on one line (checked before simplicity, which such a loop also fails).
-        let far = vertices
+        let far = local
             .iter()
             .max_by(|a, b| {
-                (*a - vertices[0])
+                (*a - local[0])
                     .norm_squared()
-                    .total_cmp(&(*b - vertices[0]).norm_squared())
+                    .total_cmp(&(*b - local[0]).norm_squared())
             })
-            .map(|p| p - vertices[0])
+            .map(|p| p - local[0])
             .unwrap_or_else(Vector2::zeros);
-        let line = far / far.norm().max(1e-300);
-        if vertices
+        let line = far / far.norm().max(f64::MIN_POSITIVE);
+        let collinear = || GraspqError::Degenerate {
+            item: "vertices".into(),
+            reason: format!("all {n} vertices are collinear: the polygon has no area"),
+        };
+        if local
             .iter()
-            .all(|p| cross(line, p - vertices[0]).abs() <= 1e-12 * scale)
+            .all(|p| cross(line, p - local[0]).abs() <= 1e-12 * scale)
         {
-            return Err(GraspqError::Degenerate {
-                item: "vertices".into(),
-                reason: format!("all {n} vertices are collinear: the polygon has no area"),
-            });
+            return Err(collinear());
         }
         // Simplicity: adjacent edges must not fold back; non-adjacent edges must not meet.
         for i in 0..n {
-            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-            let c = vertices[(i + 2) % n];
+            let (a, b) = (local[i], local[(i + 1) % n]);
+            let c = local[(i + 2) % n];
             let (u, w) = (b - a, c - b);
             if cross(u, w).abs() <= 1e-12 * u.norm() * w.norm() && u.dot(&w) < 0.0 {
                 return Err(GraspqError::Degenerate {
@@ -179,8 +197,9 @@ impl Polygon {
                 if i == 0 && j == n - 1 {
                     continue; // adjacent through vertex 0
                 }
-                let (c, d) = (vertices[j], vertices[(j + 1) % n]);
+                let (c, d) = (local[j], local[(j + 1) % n]);
                 if let Some(p) = segments_meet(a, b, c, d, tol) {
+                    let p = frame.to_global(&p);
                     return Err(GraspqError::Degenerate {
                         item: "vertices".into(),
                         reason: format!(
@@ -191,17 +210,16 @@ impl Polygon {
                 }
             }
         }
-        let area = signed_area(vertices);
+        let area = signed_area(&local);
         if area.abs() <= 1e-12 * scale * scale {
-            return Err(GraspqError::Degenerate {
-                item: "vertices".into(),
-                reason: format!("all {n} vertices are collinear: the polygon has no area"),
-            });
+            return Err(collinear());
         }
         Ok(Self {
             vertices: vertices.to_vec(),
+            local,
+            frame,
             input_ccw: area > 0.0,
-            scale,
+            local_scale: scale,
         })
     }
 
@@ -244,12 +262,33 @@ impl Polygon {
 
     /// Area (positive).
     pub fn area(&self) -> f64 {
-        signed_area(&self.vertices).abs()
+        ldexp(signed_area(&self.local).abs(), 2 * self.frame.exponent)
     }
 
     /// Diagonal of the bounding box: the length scale used for tolerances.
     pub fn scale(&self) -> f64 {
-        self.scale
+        self.frame.length(self.local_scale)
+    }
+
+    /// The local frame in which the polygon is validated and measured (module docs).
+    pub fn local_frame(&self) -> LocalFrame2 {
+        self.frame
+    }
+
+    /// The same polygon in its local frame (vertices `local_frame().to_local(v)`, same edge
+    /// indices and orientation), whose own local frame is the identity: the form in which the
+    /// fixture solvers work.
+    pub fn normalised(&self) -> Polygon {
+        Polygon {
+            vertices: self.local.clone(),
+            local: self.local.clone(),
+            frame: LocalFrame2 {
+                origin: Vector2::zeros(),
+                exponent: 0,
+            },
+            input_ccw: self.input_ccw,
+            local_scale: self.local_scale,
+        }
     }
 
     /// Edge `i` (from input vertex `i` to `i + 1`), with its inward unit normal.
@@ -259,18 +298,19 @@ impl Polygon {
     pub fn edge(&self, i: usize) -> PolygonEdge {
         let n = self.vertices.len();
         assert!(i < n, "edge index {i} out of range for a {n}-gon");
-        let (start, end) = (self.vertices[i], self.vertices[(i + 1) % n]);
-        let d = end - start;
-        let length = d.norm();
-        let direction = d / length;
+        let j = (i + 1) % n;
+        // Direction and length from the local coordinates: no overflow, no unit.
+        let d = self.local[j] - self.local[i];
+        let local_length = d.norm();
+        let direction = d / local_length;
         let left = Vector2::new(-direction.y, direction.x);
         let inward_normal = if self.input_ccw { left } else { -left };
         PolygonEdge {
             index: i,
-            start,
-            end,
+            start: self.vertices[i],
+            end: self.vertices[j],
             direction,
-            length,
+            length: self.frame.length(local_length),
             inward_normal,
         }
     }
@@ -282,33 +322,34 @@ impl Polygon {
 
     /// Whether every interior angle is at most 180°.
     pub fn is_convex(&self) -> bool {
-        let v = self.ccw_vertices();
+        let v = &self.local;
         let n = v.len();
+        let sign = if self.input_ccw { 1.0 } else { -1.0 };
         (0..n).all(|i| {
             let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
-            cross(b - a, c - b) >= -1e-12 * self.scale * self.scale
+            sign * cross(b - a, c - b) >= -1e-12 * self.local_scale * self.local_scale
         })
     }
 
-    /// The vertices of the convex hull, counter-clockwise, strictly convex (Andrew's monotone
-    /// chain). The farthest point of the polygon from any point is one of these (distance to a
-    /// point is convex), so they suffice for `ρ_max` (LBR eq. 8).
-    pub fn hull(&self) -> Vec<Point2<f64>> {
-        let mut p = self.vertices.clone();
-        p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-        let tol = 1e-14 * self.scale * self.scale;
-        let mut h: Vec<Point2<f64>> = Vec::with_capacity(2 * p.len());
+    /// Indices of the vertices of the convex hull, counter-clockwise, strictly convex (Andrew's
+    /// monotone chain on the local coordinates).
+    pub fn hull_indices(&self) -> Vec<usize> {
+        let v = &self.local;
+        let mut p: Vec<usize> = (0..v.len()).collect();
+        p.sort_by(|&a, &b| v[a].x.total_cmp(&v[b].x).then(v[a].y.total_cmp(&v[b].y)));
+        let tol = 1e-14 * self.local_scale * self.local_scale;
+        let mut h: Vec<usize> = Vec::with_capacity(2 * p.len());
         for pass in 0..2 {
             let start = h.len();
-            let iter: Box<dyn Iterator<Item = &Point2<f64>>> = if pass == 0 {
+            let iter: Box<dyn Iterator<Item = &usize>> = if pass == 0 {
                 Box::new(p.iter())
             } else {
                 Box::new(p.iter().rev())
             };
             for &q in iter {
                 while h.len() >= start + 2 {
-                    let (a, b) = (h[h.len() - 2], h[h.len() - 1]);
-                    if cross(b - a, q - b) <= tol {
+                    let (a, b) = (v[h[h.len() - 2]], v[h[h.len() - 1]]);
+                    if cross(b - a, v[q] - b) <= tol {
                         h.pop();
                     } else {
                         break;
@@ -321,12 +362,26 @@ impl Polygon {
         h
     }
 
+    /// The vertices of the convex hull, counter-clockwise, strictly convex. The farthest point
+    /// of the polygon from any point is one of these (distance to a point is convex), so they
+    /// suffice for `ρ_max` (LBR eq. 8).
+    pub fn hull(&self) -> Vec<Point2<f64>> {
+        self.hull_indices()
+            .into_iter()
+            .map(|i| self.vertices[i])
+            .collect()
+    }
+
     /// The smallest enclosing disc's centre and radius (LBR footnote 4: the object's *geometric
     /// centre*), computed exactly from the hull by trying all 2- and 3-point discs (hulls here are
-    /// small; `O(m⁴)` in the hull size `m`).
+    /// small; `O(m⁴)` in the hull size `m`), in the local frame.
     pub fn geometric_center(&self) -> (Point2<f64>, f64) {
-        let h = self.hull();
-        let tol = 1e-12 * self.scale;
+        let h: Vec<Point2<f64>> = self
+            .hull_indices()
+            .into_iter()
+            .map(|i| self.local[i])
+            .collect();
+        let tol = 1e-12 * self.local_scale;
         let covers = |c: Point2<f64>, r: f64| h.iter().all(|q| (q - c).norm() <= r + tol);
         let mut best = (h[0], f64::INFINITY);
         let m = h.len();
@@ -347,21 +402,23 @@ impl Polygon {
                 }
             }
         }
-        best
+        (self.frame.to_global(&best.0), self.frame.length(best.1))
     }
 }
 
-/// Circumcentre of a triangle, `None` when the points are collinear.
+/// Circumcentre of a triangle, `None` when the points are collinear (or so nearly that the
+/// centre is not a finite number).
 pub fn circumcenter(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> Option<Point2<f64>> {
     let (u, v) = (b - a, c - a);
     let d = 2.0 * cross(u, v);
-    if d.abs() <= 1e-300 {
+    if d == 0.0 {
         return None;
     }
     let (uu, vv) = (u.norm_squared(), v.norm_squared());
     let x = (v.y * uu - u.y * vv) / d;
     let y = (u.x * vv - v.x * uu) / d;
-    Some(a + Vector2::new(x, y))
+    let p = a + Vector2::new(x, y);
+    (p.x.is_finite() && p.y.is_finite()).then_some(p)
 }
 
 #[cfg(test)]
