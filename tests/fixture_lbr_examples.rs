@@ -158,9 +158,9 @@ fn example3_triangles_and_the_graphical_rule() {
         assert_eq!((rule - p0).norm() < 1e-9, p0_in_s, "C = {c:?}");
         // The convex solve agrees with the exact piecewise solution …
         let setup = graspq::fixture::setup::Setup::new(&tri, vec![1.0; 3], 1.0, 0.0);
-        let local: Vec<Point2<f64>> = g.region.iter().map(|p| p - setup.origin).collect();
+        let local: Vec<Point2<f64>> = g.region.iter().map(|p| setup.local(p)).collect();
         let (d2, _) = min_rho2_exact(&setup, &local).unwrap();
-        assert!(near(g.rho_max, d2.sqrt(), 1e-7));
+        assert!(near(g.rho_max, setup.units.frame.length(d2.sqrt()), 1e-7));
         // … and is never worse than the rule; the rule is optimal exactly when claimed.
         let (r_rule, r_opt) = (rho(&v, rule), g.rho_max);
         assert!(r_opt <= r_rule + 1e-7);
