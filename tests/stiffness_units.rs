@@ -286,3 +286,193 @@ fn three_finger_stiffness_is_homogeneous() {
         assert_rel(b.matrix[(0, 0)], a.matrix[(0, 0)] * k, "K11");
     }
 }
+
+// ---- property tests: random grasps, random rigid frames, random units ---------------------
+
+use graspq::geometry::{PlanarFrameChange, SpatialFrameChange};
+use proptest::prelude::*;
+
+/// `K` in a force unit `sf` times smaller and a length unit `sl` times smaller (numbers × sf,
+/// × sl): entry `(r, c)` of force·length^{−(t_r+t_c)/2} becomes `× sf · sl^{1 − t_r − t_c}`,
+/// with `t = 1` for the `nt` translational coordinates.
+fn in_units<const N: usize>(
+    k: &nalgebra::SMatrix<f64, N, N>,
+    nt: usize,
+    sf: f64,
+    sl: f64,
+) -> nalgebra::SMatrix<f64, N, N> {
+    nalgebra::SMatrix::from_fn(|r, c| {
+        let t = (r < nt) as i32 + (c < nt) as i32;
+        k[(r, c)] * sf * sl.powi(1 - t)
+    })
+}
+
+fn spd<const N: usize>(l: &[f64]) -> nalgebra::SMatrix<f64, N, N> {
+    let l = nalgebra::SMatrix::<f64, N, N>::from_row_slice(&l[..N * N]);
+    l * l.transpose() + nalgebra::SMatrix::<f64, N, N>::identity() * 0.5
+}
+
+fn rot3(a: &[f64]) -> Matrix3<f64> {
+    nalgebra::Rotation3::new(Vector3::new(a[0], a[1], a[2])).into_inner()
+}
+
+/// `|a − b| ≤ tol · scale` (a relative test whose scale is given, for quantities that may be 0).
+fn within(a: f64, b: f64, scale: f64) -> bool {
+    (a - b).abs() <= 1e-9 * scale
+}
+
+/// A power of ten in [1e−6, 1e6].
+fn decade() -> impl Strategy<Value = f64> {
+    (-6.0..6.0f64).prop_map(|e| 10f64.powf(e))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn planar_answers_are_homogeneous_and_frame_invariant(
+        l in prop::collection::vec(-2.0..2.0f64, 9),
+        pts in prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64), 3..9),
+        d in (-3.0..3.0f64, -3.0..3.0f64),
+        th_w in -3.2..3.2f64,
+        th_0 in -3.2..3.2f64,
+        sf in decade(),
+        sl in decade(),
+    ) {
+        let k = PlanarStiffness::new(spd::<3>(&l)).unwrap();
+        let v: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.0, p.1)).collect();
+        let t = PlanarFrameChange::from_angles(Vector2::new(d.0, d.1), th_w, th_0).unwrap();
+        // The same grasp seen from other frames, in other units.
+        let kb = PlanarStiffness::new(in_units(k.transform(&t).matrix(), 2, sf, sl)).unwrap();
+        let vb: Vec<Point2<f64>> = v.iter().map(|p| t.map_point(p) * sl).collect();
+        let a = planar_quality(&k, &v).unwrap();
+        let b = planar_quality(&kb, &vb).unwrap();
+        let stiff = sf / sl;
+        for i in 0..2 {
+            prop_assert!(rel_close(b.sigma[i], a.sigma[i] * stiff, 1e-9), "σ {:?} {:?}", a.sigma, b.sigma);
+        }
+        prop_assert!(rel_close(b.mu, a.mu * sf * sl, 1e-9), "μ {} {}", a.mu, b.mu);
+        prop_assert!(rel_close(b.mu_eq, a.mu_eq * stiff, 1e-9), "μ_eq {} {}", a.mu_eq, b.mu_eq);
+        prop_assert!(rel_close(b.q, a.q * stiff, 1e-9), "Q {} {}", a.q, b.q);
+        prop_assert!(rel_close(b.rho_max, a.rho_max * sl, 1e-9));
+        let c = t.map_point(&a.center) * sl;
+        prop_assert!((b.center - c).norm() <= 1e-9 * sl * (a.rho_max + a.center.coords.norm()));
+        let p = planar_principal(&kb).unwrap();
+        prop_assert!(rel_close(p.mu, b.mu, 1e-12) && (p.center - b.center).norm() <= 1e-12 * sl * a.rho_max);
+    }
+
+    #[test]
+    fn spatial_answers_are_homogeneous_and_frame_invariant(
+        l in prop::collection::vec(-2.0..2.0f64, 36),
+        pts in prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64), 4..9),
+        d in prop::collection::vec(-3.0..3.0f64, 3),
+        aw in prop::collection::vec(-3.0..3.0f64, 3),
+        a0 in prop::collection::vec(-3.0..3.0f64, 3),
+        sf in decade(),
+        sl in decade(),
+    ) {
+        let k = SpatialStiffness::new(spd::<6>(&l)).unwrap();
+        let v: Vec<Point3<f64>> = pts.iter().map(|p| Point3::new(p.0, p.1, p.2)).collect();
+        let t = SpatialFrameChange::new(Vector3::new(d[0], d[1], d[2]), rot3(&aw), rot3(&a0)).unwrap();
+        let kb = SpatialStiffness::new(in_units(k.transform(&t).matrix(), 3, sf, sl)).unwrap();
+        let vb: Vec<Point3<f64>> = v.iter().map(|p| t.map_point(p) * sl).collect();
+        let a = spatial_quality(&k, &v).unwrap();
+        let b = spatial_quality(&kb, &vb).unwrap();
+        let stiff = sf / sl;
+        for i in 0..3 {
+            prop_assert!(rel_close(b.sigma[i], a.sigma[i] * stiff, 1e-9), "σ {:?} {:?}", a.sigma, b.sigma);
+            prop_assert!(rel_close(b.mu[i], a.mu[i] * sf * sl, 1e-9), "μ {:?} {:?}", a.mu, b.mu);
+            prop_assert!(rel_close(b.mu_eq[i], a.mu_eq[i] * stiff, 1e-9), "μ_eq {:?} {:?}", a.mu_eq, b.mu_eq);
+            prop_assert!(rel_close(b.rho_max[i], a.rho_max[i] * sl, 1e-9));
+            let reach = sl * (a.rho_max[i] + a.pitch[i].abs());
+            prop_assert!(within(b.pitch[i], a.pitch[i] * sl, reach), "pitch {:?} {:?}", a.pitch, b.pitch);
+        }
+        prop_assert!(rel_close(b.q, a.q * stiff, 1e-9), "Q {} {}", a.q, b.q);
+        prop_assert_eq!(a.limiting, b.limiting);
+    }
+
+    #[test]
+    fn power_of_two_units_give_bit_identical_answers(
+        l in prop::collection::vec(-2.0..2.0f64, 36),
+        pts in prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64), 4..9),
+        i in -300i32..300,
+        j in -300i32..300,
+    ) {
+        // Units 2^i (force) and 2^j (length): every input changes exactly, so every answer must
+        // be exactly the original one rescaled.
+        let (sf, sl) = (2f64.powi(i), 2f64.powi(j));
+        let k = spd::<6>(&l);
+        let v: Vec<Point3<f64>> = pts.iter().map(|p| Point3::new(p.0, p.1, p.2)).collect();
+        let vb: Vec<Point3<f64>> = v.iter().map(|p| p * sl).collect();
+        let a = spatial_quality(&SpatialStiffness::new(k).unwrap(), &v).unwrap();
+        let b = spatial_quality(&SpatialStiffness::new(in_units(&k, 3, sf, sl)).unwrap(), &vb).unwrap();
+        prop_assert_eq!(b.q, a.q * (sf / sl));
+        prop_assert_eq!(b.sigma, a.sigma.map(|x| x * (sf / sl)));
+        prop_assert_eq!(b.mu, a.mu.map(|x| x * (sf * sl)));
+        prop_assert_eq!(b.mu_eq, a.mu_eq.map(|x| x * (sf / sl)));
+        prop_assert_eq!(b.rho_max, a.rho_max.map(|x| x * sl));
+        prop_assert_eq!(b.pitch, a.pitch.map(|x| x * sl));
+        prop_assert_eq!(b.omega, a.omega);
+        let k3 = spd::<3>(&l[..9]);
+        let v2: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.0, p.1)).collect();
+        let v2b: Vec<Point2<f64>> = v2.iter().map(|p| p * sl).collect();
+        let a = planar_quality(&PlanarStiffness::new(k3).unwrap(), &v2).unwrap();
+        let b = planar_quality(&PlanarStiffness::new(in_units(&k3, 2, sf, sl)).unwrap(), &v2b).unwrap();
+        prop_assert_eq!(b.q, a.q * (sf / sl));
+        prop_assert_eq!(b.mu, a.mu * (sf * sl));
+        prop_assert_eq!(b.center, a.center * sl);
+    }
+
+    #[test]
+    fn max_deflection_scales_inversely_with_k(
+        l in prop::collection::vec(-2.0..2.0f64, 36),
+        pts in prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64), 1..9),
+        s in decade(),
+    ) {
+        let k = spd::<6>(&l);
+        let v: Vec<Point3<f64>> = pts.iter().map(|p| Point3::new(p.0, p.1, p.2)).collect();
+        let v = if v.len() == 1 { vec![v[0], Point3::origin()] } else { v };
+        let a = spatial_max_deflection(&SpatialStiffness::new(k).unwrap(), &v).unwrap();
+        let b = spatial_max_deflection(&SpatialStiffness::new(k * s).unwrap(), &v).unwrap();
+        prop_assert!(rel_close(b.value, a.value / s, 1e-9), "{} {}", a.value, b.value);
+        prop_assert!(rel_close(b.displacement.norm(), a.displacement.norm() / s, 1e-9));
+        prop_assert!((b.wrench.norm() - 1.0).abs() <= 1e-12);
+        let k3 = spd::<3>(&l[..9]);
+        let v2: Vec<Point2<f64>> = v.iter().map(|p| Point2::new(p.x, p.y)).collect();
+        let a = planar_max_deflection(&PlanarStiffness::new(k3).unwrap(), &v2);
+        let b = planar_max_deflection(&PlanarStiffness::new(k3 * s).unwrap(), &v2);
+        if let (Ok(a), Ok(b)) = (a, b) {
+            prop_assert!(rel_close(b.value, a.value / s, 1e-9), "{} {}", a.value, b.value);
+        }
+    }
+
+    #[test]
+    fn spring_stiffness_is_homogeneous(
+        pts in prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64), 1..6),
+        ang in prop::collection::vec((0.0..6.3f64, -1.5..1.5f64), 6),
+        kn in 0.1..10.0f64,
+        kt in 0.0..10.0f64,
+        sf in decade(),
+        sl in decade(),
+    ) {
+        // Contacts at lengths × sl with stiffnesses (force/length) × sf/sl: K in units (sf, sl).
+        let p: Vec<Point3<f64>> = pts.iter().map(|q| Point3::new(q.0, q.1, q.2)).collect();
+        let n: Vec<Vector3<f64>> = ang[..p.len()]
+            .iter()
+            .map(|(a, b)| Vector3::new(b.cos() * a.cos(), b.cos() * a.sin(), b.sin()))
+            .collect();
+        let a = spatial_spring_stiffness(&p, &n, &[kn], &[kt]).unwrap();
+        let ps: Vec<Point3<f64>> = p.iter().map(|q| q * sl).collect();
+        let ks = sf / sl;
+        let b = spatial_spring_stiffness(&ps, &n, &[kn * ks], &[kt * ks]).unwrap();
+        let expect = in_units(&a, 3, sf, sl);
+        let units = in_units(&Matrix6::from_element(1.0), 3, sf, sl);
+        for r in 0..6 {
+            for c in 0..6 {
+                // Entry by entry, relative to the entry's own units' scale of the whole matrix.
+                let scale = a.amax() * units[(r, c)];
+                prop_assert!(within(b[(r, c)], expect[(r, c)], scale), "({r}, {c}): {} vs {}", b[(r, c)], expect[(r, c)]);
+            }
+        }
+    }
+}
