@@ -169,7 +169,7 @@ fn transform_stiffness(
             let r0 = opt_square(R0, "R0", 2)?
                 .map_or_else(Matrix2::identity, |v| Matrix2::from_row_slice(&v));
             let t = py(PlanarFrameChange::new(d, rw, r0))?;
-            Ok(matrix_of(py_, k.transform(&t).matrix()).unbind())
+            Ok(matrix_of(py_, py(k.try_transform(&t))?.matrix()).unbind())
         }
         Stiffness::Spatial(k) => {
             let d = fixed::<3>(d_b, "d_b")?;
@@ -178,7 +178,7 @@ fn transform_stiffness(
             let r0 = opt_square(R0, "R0", 3)?
                 .map_or_else(Matrix3::identity, |v| Matrix3::from_row_slice(&v));
             let t = py(SpatialFrameChange::new(d, rw, r0))?;
-            Ok(matrix_of(py_, k.transform(&t).matrix()).unbind())
+            Ok(matrix_of(py_, py(k.try_transform(&t))?.matrix()).unbind())
         }
     }
 }

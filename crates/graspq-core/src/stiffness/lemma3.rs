@@ -152,6 +152,17 @@ pub fn three_finger_polygon_stiffness(
     let mu = ldexp(f_total * (2.0 * circumradius * zeta + ldexp(r, -e)), e);
     let circumradius = ldexp(circumradius, e);
     let triangle = triangle.map(|p| p.map(|x| ldexp(x, e)));
+    let mut extent = triangle
+        .iter()
+        .flat_map(|p| [p.x, p.y])
+        .chain([circumradius]);
+    if let Some(bad) = extent.find(|x| !x.is_finite()) {
+        return Err(unrepresentable(
+            "edge_points",
+            "triangle of the edge lines",
+            bad,
+        ));
+    }
     if !mu.is_finite() {
         return Err(unrepresentable(
             "f_total",

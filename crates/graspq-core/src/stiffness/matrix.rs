@@ -16,7 +16,7 @@
 use crate::error::{GraspqError, Result};
 use crate::geometry::frame::{PlanarFrameChange, SpatialFrameChange};
 use crate::geometry::scale::ldexp;
-use crate::stiffness::units::StiffnessUnits;
+use crate::stiffness::units::{StiffnessUnits, unrepresentable};
 use nalgebra::{Matrix2, Matrix3, Matrix6, SMatrix, Vector2};
 
 /// Relative tolerance on `|K_ij − K_ji|`, as a fraction of `max |K_ij|` (in the units of `K'`).
@@ -192,9 +192,21 @@ impl PlanarStiffness {
     }
 
     /// `K̄ = Tᵀ K T` (LBR eq. 3): the same grasp seen from the new frames.
+    ///
+    /// Computed in the units of `K`; an entry too large for `f64` comes out infinite — use
+    /// [`Self::try_transform`] to have that reported.
     pub fn transform(&self, t: &PlanarFrameChange) -> Self {
         Self {
             k: congruence(&self.k, t.matrix()),
+        }
+    }
+
+    /// [`Self::transform`], with `OutOfRange` when an entry of `K̄` is too large for `f64`.
+    pub fn try_transform(&self, t: &PlanarFrameChange) -> Result<Self> {
+        let k = self.transform(t);
+        match k.k.iter().find(|x| !x.is_finite()) {
+            Some(&bad) => Err(unrepresentable("d_b", "transformed stiffness Tᵀ K T", bad)),
+            None => Ok(k),
         }
     }
 }
@@ -259,9 +271,21 @@ impl SpatialStiffness {
     }
 
     /// `K̄ = Tᵀ K T` (LBR eq. 3): the same grasp seen from the new frames.
+    ///
+    /// Computed in the units of `K`; an entry too large for `f64` comes out infinite — use
+    /// [`Self::try_transform`] to have that reported.
     pub fn transform(&self, t: &SpatialFrameChange) -> Self {
         Self {
             k: congruence(&self.k, t.matrix()),
+        }
+    }
+
+    /// [`Self::transform`], with `OutOfRange` when an entry of `K̄` is too large for `f64`.
+    pub fn try_transform(&self, t: &SpatialFrameChange) -> Result<Self> {
+        let k = self.transform(t);
+        match k.k.iter().find(|x| !x.is_finite()) {
+            Some(&bad) => Err(unrepresentable("d_b", "transformed stiffness Tᵀ K T", bad)),
+            None => Ok(k),
         }
     }
 }

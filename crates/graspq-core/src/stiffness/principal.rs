@@ -16,6 +16,7 @@ use crate::stiffness::eigen::{normalise_sign3, sym2, sym3};
 use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
 use crate::stiffness::units::{StiffnessUnits, finite};
 use nalgebra::{Matrix3, Point2, Point3, Vector2, Vector3};
+use std::f64::consts::SQRT_2;
 
 /// Semi-axis lengths of the frame-invariant sections and projections of the unit-energy level
 /// sets of LBR section III-C. `S = {q̇: ½ q̇ᵀ K q̇ = 1}` (twists), `T = {w: ½ wᵀ C w = 1}` (wrenches).
@@ -36,11 +37,13 @@ fn semi_axes<const NT: usize, const NR: usize>(
     sigma: &[f64; NT],
     mu: &[f64; NR],
 ) -> EnergySemiAxes<NT, NR> {
+    // √2/√x and √2·√x: finite for every finite x > 0 (2/x and 2x may overflow).
+    let (inv, dir) = (|x: f64| SQRT_2 / x.sqrt(), |x: f64| SQRT_2 * x.sqrt());
     EnergySemiAxes {
-        twist_translation: sigma.map(|s| (2.0 / s).sqrt()),
-        twist_rotation: mu.map(|m| (2.0 / m).sqrt()),
-        wrench_force: sigma.map(|s| (2.0 * s).sqrt()),
-        wrench_torque: mu.map(|m| (2.0 * m).sqrt()),
+        twist_translation: sigma.map(inv),
+        twist_rotation: mu.map(inv),
+        wrench_force: sigma.map(dir),
+        wrench_torque: mu.map(dir),
     }
 }
 

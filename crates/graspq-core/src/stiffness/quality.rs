@@ -153,12 +153,13 @@ pub fn planar_quality(k: &PlanarStiffness, vertices: &[Point2<f64>]) -> Result<P
         ],
     )?;
     let (q, limiting) = limiting(s1, mu_eq);
+    let [rho_max] = finite("vertices", "ρ_max", [ldexp(rho2.sqrt(), g)])?;
     Ok(PlanarQuality {
         q,
         sigma: [s1, s2],
         mu,
         mu_eq,
-        rho_max: ldexp(rho2.sqrt(), g),
+        rho_max,
         center: Point2::new(cx, cy),
         limiting,
         farthest_vertex,
@@ -301,7 +302,7 @@ pub fn spatial_quality(k: &SpatialStiffness, vertices: &[Point3<f64>]) -> Result
         let (idx, rho2) = verts.farthest_from_axis_scaled(&axis, factor);
         let d2 = rho2 + axis.pitch * axis.pitch;
         mu_eq[i] = equivalent(i, mu[i], d2, u.force + u.length, g)?;
-        rho_max[i] = ldexp(rho2.sqrt(), g);
+        [rho_max[i]] = finite("vertices", "ρ_max", [ldexp(rho2.sqrt(), g)])?;
         [pitch[i]] = finite("K", "rotational pitch", [ldexp(axis.pitch, g)])?;
         axis_point[i] = Point3::from(
             finite(
