@@ -129,6 +129,20 @@ fn three_fingers_at_extreme_units() {
     }
 }
 
+#[test]
+fn answers_too_large_for_f64_are_errors() {
+    // μ ∝ k L² of Example 4 at size 1e200 is ~1e400; Q itself (1.68k) would fit, but no
+    // reported number may be a silent ∞.
+    let big = map(&QUAD, |p| p * 1e200);
+    let o = FixtureOptions::new(FingerCount::Four);
+    let e = optimal_fixture(&Polygon::from_rows(&big).unwrap(), &o).unwrap_err();
+    assert_eq!(e.kind(), "OutOfRange", "{e}");
+    assert!(e.to_string().contains("mu"), "{e}");
+    // At 1e150 everything fits.
+    let f = solve(&map(&QUAD, |p| p * 1e150), FingerCount::Four, 1.0, 1.0, 0.0);
+    assert!(f.grasp().unwrap().mu.is_finite());
+}
+
 /// A random convex polygon: `n` points at random angles on an ellipse (convex position).
 fn random_convex(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

@@ -3,6 +3,7 @@
 //! `s` and every length (centre, pitch, ρ_max) stays; `max_deflection` scales by `1/s`. Each
 //! example is checked against the unscaled answer to `1e−9` relative, at scales where the answer
 //! is representable, and answers that are not representable are clear errors.
+use graspq::geometry::PlanarFrameChange;
 use graspq::stiffness::{HertzBody, three_finger_polygon_stiffness};
 use graspq::stiffness::{
     PlanarStiffness, SpatialStiffness, hertz_contact, planar_max_deflection, planar_principal,
@@ -197,6 +198,53 @@ fn unrepresentable_answers_are_errors() {
     let v = [Point2::new(1.0, 0.0), Point2::new(0.0, 1.0)];
     let e = planar_quality(&k.unwrap(), &v).unwrap_err();
     assert_eq!(e.kind(), "OutOfRange", "{e}");
+    // Moving the origin 1e10 away from K = 1e300·I: K̄22 ≈ 1e320.
+    let k = PlanarStiffness::new(Matrix3::identity() * 1e300).unwrap();
+    let t = PlanarFrameChange::translation(Vector2::new(1e10, 0.0)).unwrap();
+    let e = k.try_transform(&t).unwrap_err();
+    assert_eq!(e.kind(), "OutOfRange", "{e}");
+    let t = PlanarFrameChange::translation(Vector2::new(1e3, 0.0)).unwrap();
+    assert_eq!(k.try_transform(&t).unwrap(), k.transform(&t));
+    // Lemma 3 with nearly parallel edge lines far out: the triangle does not fit in f64.
+    let pts = [
+        Point2::new(0.0, -1e300),
+        Point2::new(0.0, 1e300),
+        Point2::new(1e300, 0.0),
+    ];
+    let ns = [
+        Vector2::new(1e-9, 1.0).normalize(),
+        Vector2::new(1e-9, -1.0).normalize(),
+        -Vector2::x(),
+    ];
+    let e = three_finger_polygon_stiffness(&pts, &ns, &[1.0; 3], 1e-300, 0.0).unwrap_err();
+    assert_eq!(e.kind(), "OutOfRange", "{e}");
+}
+
+#[test]
+fn energy_semi_axes_at_extreme_scales() {
+    // √(2/σ) and √(2σ): finite and homogeneous (× s^∓½) for every representable σ.
+    let (k, _) = example1();
+    let a = planar_principal(&PlanarStiffness::new(k).unwrap())
+        .unwrap()
+        .energy_semi_axes();
+    for s in [1e-310, 1e-200, 1e300] {
+        let b = planar_principal(&PlanarStiffness::new(k * s).unwrap())
+            .unwrap()
+            .energy_semi_axes();
+        for i in 0..2 {
+            assert_rel(
+                b.twist_translation[i],
+                a.twist_translation[i] / s.sqrt(),
+                "√(2/σ)",
+            );
+            assert_rel(b.wrench_force[i], a.wrench_force[i] * s.sqrt(), "√(2σ)");
+        }
+        assert_rel(
+            b.twist_rotation[0],
+            a.twist_rotation[0] / s.sqrt(),
+            "√(2/μ)",
+        );
+    }
 }
 
 #[test]
@@ -289,7 +337,7 @@ fn three_finger_stiffness_is_homogeneous() {
 
 // ---- property tests: random grasps, random rigid frames, random units ---------------------
 
-use graspq::geometry::{PlanarFrameChange, SpatialFrameChange};
+use graspq::geometry::SpatialFrameChange;
 use proptest::prelude::*;
 
 /// `K` in a force unit `sf` times smaller and a length unit `sl` times smaller (numbers × sf,
