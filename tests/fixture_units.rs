@@ -130,6 +130,40 @@ fn three_fingers_at_extreme_units() {
 }
 
 #[test]
+fn polygon_validation_does_not_depend_on_size_or_position() {
+    // The shoelace area of raw coordinates cancelled away for a polygon far from the origin, and
+    // overflowed for a huge one: both were "collinear".
+    let area0 = Polygon::from_rows(&QUAD).unwrap().area();
+    // (Shifts chosen so that the collinear loop stays exactly collinear after rounding.)
+    let tiny = (2f64.powi(-664), 2f64.powi(-630));
+    for (s, t) in [(1.0, 1e8), (1.0, -1e12), (1e-300, 0.0), tiny, (1e200, 0.0)] {
+        let v = map(&QUAD, |p| p * s + Vector2::new(t, 2.0 * t));
+        let p = Polygon::from_rows(&v).unwrap_or_else(|e| panic!("×{s:e} + {t:e}: {e}"));
+        assert!(p.is_convex() && p.input_is_ccw());
+        assert_eq!(p.hull().len(), 4);
+        if t == 0.0 {
+            assert!(
+                rel(p.area(), area0 * s * s) <= 1e-12,
+                "×{s:e}: {}",
+                p.area()
+            );
+            let (c, r) = p.geometric_center();
+            // (Compared divided by s: a norm of 1e200s overflows.)
+            assert!((c / s - Point2::new(0.5, 0.125)).norm() <= 1e-12 && r > 0.5 * s);
+        }
+        // A collinear loop at the same scale and position is still rejected.
+        let line = map(&[[0.0, 0.0], [1.0, 1.0], [3.0, 3.0], [2.0, 2.0]], |p| {
+            p * s + Vector2::new(t, 2.0 * t)
+        });
+        let e = Polygon::from_rows(&line).unwrap_err().to_string();
+        assert!(
+            e.contains("collinear") || e.contains("not simple"),
+            "×{s:e}: {e}"
+        );
+    }
+}
+
+#[test]
 fn answers_too_large_for_f64_are_errors() {
     // μ ∝ k L² of Example 4 at size 1e200 is ~1e400; Q itself (1.68k) would fit, but no
     // reported number may be a silent ∞.
@@ -195,8 +229,17 @@ proptest! {
                 let rb = b.combinations.iter().find(|c| c.edges == ra.edges).unwrap_or(rb);
                 prop_assert!(rel(rb.sigma_min, ra.sigma_min * stiff) <= 1e-9);
                 if let (Some(ga), Some(gb)) = (&ra.grasp, &rb.grasp) {
-                    prop_assert!(rel(gb.mu_eq, ga.mu_eq * mu_eq_scale) <= 1e-9,
-                        "{:?} {:?}: μ_eq {} vs {}", fingers, ra.edges, gb.mu_eq, ga.mu_eq * mu_eq_scale);
+                    if fingers == FingerCount::Three {
+                        // Exact (convex, polished): μ_eq to 1e−9.
+                        prop_assert!(rel(gb.mu_eq, ga.mu_eq * mu_eq_scale) <= 1e-9,
+                            "{:?}: μ_eq {} vs {}", ra.edges, gb.mu_eq, ga.mu_eq * mu_eq_scale);
+                    } else {
+                        // Four fingers: each row's value is certified to its own gap
+                        // (q_upper − q; up to ~1e−8 on poor rows, ~1e−15 on good ones).
+                        let slack = 1e-9 * gb.q + (ga.q_upper - ga.q) * stiff + (gb.q_upper - gb.q);
+                        prop_assert!((gb.q - ga.q * stiff).abs() <= slack,
+                            "{:?}: q {} vs {}", ra.edges, gb.q, ga.q * stiff);
+                    }
                     // (μ_eq is the objective; its maximiser, hence ρ_max and μ alone, need
                     // not be unique on a combination.)
                 }
@@ -204,7 +247,8 @@ proptest! {
             if f_t == preload && fingers == FingerCount::Three {
                 continue; // σ and μ_eq scale differently: the optimum may move.
             }
-            prop_assert!(rel(b.q(), a.q() * stiff) <= 1e-9, "{:?}: Q {} vs {}", fingers, b.q(), a.q() * stiff);
+            // Q to 1e−9 (plus the certified gaps of four-finger searches, ~1e−15 in practice).
+            prop_assert!(rel(b.q(), a.q() * stiff) <= 1e-9 + a.gap + b.gap, "{:?}: Q {} vs {}", fingers, b.q(), a.q() * stiff);
             prop_assert!(b.gap <= 1e-6 && a.gap <= 1e-6);
             // Where it is unique (three fingers: ρ_max² is strictly convex on S), the optimal
             // placement moves with the polygon. Four-finger maximisers of μ_eq may form a flat

@@ -271,6 +271,18 @@ fn validation_is_unit_free() {
 }
 
 #[test]
+fn tiny_objects_are_not_degenerate() {
+    // Two vertices 1e−200 apart: their squared distance underflowed, so they "coincided".
+    let k = PlanarStiffness::new(Matrix3::from_diagonal(&Vector3::new(1e200, 1e200, 1e-200)));
+    let v = [Point2::new(1e-200, 0.0), Point2::new(0.0, 1e-200)];
+    let q = planar_quality(&k.unwrap(), &v).unwrap();
+    assert_rel(q.mu_eq, 1.0e200, "μ_eq");
+    assert_rel(q.rho_max, 1e-200, "ρ_max");
+    let same = [Point2::new(1e-200, 0.0); 2];
+    assert!(graspq::geometry::PlanarVertices::new(&same).is_err());
+}
+
+#[test]
 fn hertz_is_homogeneous_at_extreme_units() {
     // k = (6E*²RF)^{1/3}: moduli × s and forces × s (a force unit) scale k, E*, F by s; radii
     // unchanged. A squared modulus of 1e200 overflowed.
