@@ -14,6 +14,7 @@ use nalgebra::{Point2, Vector2};
 
 /// `2^e` for `e ∈ [−1074, 1023]` (exact; subnormal below `−1022`). Outside that range the
 /// result is `0` or `∞`; use [`ldexp`] to scale by larger exponents.
+#[inline]
 pub fn pow2(e: i32) -> f64 {
     if e > 1023 {
         f64::INFINITY
@@ -28,7 +29,17 @@ pub fn pow2(e: i32) -> f64 {
 
 /// `x · 2^e`, exact whenever the result is a normal number, for any `e` (applied in steps, so
 /// an intermediate never overflows or underflows before the result does).
-pub fn ldexp(mut x: f64, mut e: i32) -> f64 {
+#[inline]
+pub fn ldexp(x: f64, e: i32) -> f64 {
+    if (-1022..=1023).contains(&e) {
+        // One multiplication by a normal power of two: exact unless the result is subnormal.
+        x * f64::from_bits(((e + 1023) as u64) << 52)
+    } else {
+        ldexp_steps(x, e)
+    }
+}
+
+fn ldexp_steps(mut x: f64, mut e: i32) -> f64 {
     while e > 1000 {
         x *= pow2(1000);
         e -= 1000;
@@ -48,6 +59,7 @@ pub fn ldexp(mut x: f64, mut e: i32) -> f64 {
 
 /// The binary exponent `⌊log₂ |x|⌋` of a finite nonzero `x`, read exactly from its bits
 /// (subnormals included); `None` for zero and non-finite values.
+#[inline]
 pub fn exponent(x: f64) -> Option<i32> {
     if x == 0.0 || !x.is_finite() {
         return None;
@@ -63,6 +75,7 @@ pub fn exponent(x: f64) -> Option<i32> {
 }
 
 /// The exponent of the largest magnitude among `values` (`None` when all are zero).
+#[inline]
 pub fn max_exponent(values: impl IntoIterator<Item = f64>) -> Option<i32> {
     values.into_iter().filter_map(exponent).max()
 }

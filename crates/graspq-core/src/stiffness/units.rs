@@ -37,6 +37,7 @@ fn kind<const N: usize>(i: usize) -> i32 {
 
 impl StiffnessUnits {
     /// The units of `k` (finite entries; any matrix, so validation can use them too).
+    #[inline]
     pub fn of<const N: usize>(k: &SMatrix<f64, N, N>) -> Self {
         let nt = translational(N);
         let block = |lo: usize, hi: usize| {
@@ -60,38 +61,45 @@ impl StiffnessUnits {
 
     /// The binary exponent by which entry `(r, c)` of a stiffness in the caller's units is
     /// multiplied to express it in these units (and of a compliance entry to restore it).
+    #[inline]
     fn entry_exponent<const N: usize>(&self, r: usize, c: usize) -> i32 {
         // (t_r + t_c)/2 ∈ {1, 0, −1}: K11 entries gain ℓ, K22 entries lose ℓ.
         (kind::<N>(r) + kind::<N>(c)) / 2 * self.length - self.force
     }
 
     /// `K'`: `k` in these units.
+    #[inline]
     pub fn normalise<const N: usize>(&self, k: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
         SMatrix::from_fn(|r, c| ldexp(k[(r, c)], self.entry_exponent::<N>(r, c)))
     }
 
     /// A stiffness matrix in these units, back in the caller's.
+    #[inline]
     pub fn restore<const N: usize>(&self, k: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
         SMatrix::from_fn(|r, c| ldexp(k[(r, c)], -self.entry_exponent::<N>(r, c)))
     }
 
     /// A compliance `C' = K'⁻¹` in these units, back in the caller's: `C11 = C11' 2^{ℓ−f}`,
     /// `C12 = C12' 2^{−f}`, `C22 = C22' 2^{−ℓ−f}`.
+    #[inline]
     pub fn restore_compliance<const N: usize>(&self, c: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
         SMatrix::from_fn(|r, col| ldexp(c[(r, col)], self.entry_exponent::<N>(r, col)))
     }
 
     /// A translational stiffness (force/length: σ, μ_eq, Q) in the caller's units.
+    #[inline]
     pub fn stiffness(&self, x: f64) -> f64 {
         ldexp(x, self.force - self.length)
     }
 
     /// A rotational stiffness (force·length: μ) in the caller's units.
+    #[inline]
     pub fn rotational(&self, x: f64) -> f64 {
         ldexp(x, self.force + self.length)
     }
 
     /// A length in the caller's units.
+    #[inline]
     pub fn length(&self, x: f64) -> f64 {
         ldexp(x, self.length)
     }
