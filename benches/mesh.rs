@@ -68,7 +68,7 @@ fn benches(c: &mut Criterion) {
 
     let big = Mesh::load(&stl).unwrap();
     c.bench_function("mesh_sample_10k_contacts_100k_mesh", |b| {
-        b.iter(|| black_box(big.sample_contacts(10_000, 7)))
+        b.iter(|| black_box(big.sample_contacts(10_000, 7).unwrap()))
     });
 
     let cuboid = Cuboid::new(Point3::origin(), Vector3::new(40.0, 15.0, 15.0))
@@ -79,6 +79,7 @@ fn benches(c: &mut Criterion) {
     let model = ContactModel::Pcwf { mu: 0.5 };
     let grasps: Vec<Vec<SpatialContact>> = cuboid
         .sample_contacts(400, 3)
+        .unwrap()
         .chunks_exact(4)
         .map(|g| {
             g.iter()

@@ -1,6 +1,7 @@
 //! Meshes and primitives: mass properties, hull, sampling, projection, ray casting, antipodal
 //! pairs, loading (OBJ, ASCII and binary STL), primitive frames and their gradients, and one
 //! test per input error.
+use graspq::GraspqError;
 use graspq::mesh::{Cuboid, Cylinder, Ellipsoid, Mesh, Primitive, Sphere, Surface};
 use nalgebra::{Point3, Rotation3, Vector3};
 use proptest::prelude::*;
@@ -49,7 +50,7 @@ fn tetrahedron_centre_of_mass_and_inward_wound_input_is_flipped() {
     let flipped = Mesh::new(v, f).unwrap();
     assert!((flipped.volume() - 1.0 / 6.0).abs() < 1e-15);
     // Normals still point inward: towards the centroid.
-    for p in flipped.sample_contacts(50, 3) {
+    for p in flipped.sample_contacts(50, 3).unwrap() {
         assert!(p.normal.dot(&(Point3::new(0.25, 0.25, 0.25) - p.point)) > 0.0);
     }
 }
@@ -59,9 +60,9 @@ fn sampled_normals_are_unit_and_inward_points_on_surface_and_seeded() {
     let s = Sphere::new(Point3::new(3.0, 0.0, -1.0), 2.0).unwrap();
     let m = s.to_mesh(24).unwrap();
     let c = m.center_of_mass();
-    let a = m.sample_contacts(500, 42);
-    let b = m.sample_contacts(500, 42);
-    let other = m.sample_contacts(500, 43);
+    let a = m.sample_contacts(500, 42).unwrap();
+    let b = m.sample_contacts(500, 42).unwrap();
+    let other = m.sample_contacts(500, 43).unwrap();
     assert_eq!(a, b);
     assert_ne!(a, other);
     for p in &a {
@@ -81,7 +82,7 @@ fn sampling_is_area_weighted() {
     let b = Cuboid::new(Point3::origin(), Vector3::new(10.0, 1.0, 1.0)).unwrap();
     let m = b.to_mesh(1).unwrap();
     let n = 20000;
-    let pts = m.sample_contacts(n, 1);
+    let pts = m.sample_contacts(n, 1).unwrap();
     let on_x_caps = pts.iter().filter(|p| p.point.x.abs() > 10.0 - 1e-9).count();
     // Area of the two x caps: 2·(2·2) = 8 of a total 8 + 4·(20·2) = 168.
     let expected = n as f64 * 8.0 / 168.0;
@@ -357,8 +358,15 @@ fn loads_obj_ascii_stl_and_binary_stl() {
     assert!((q.volume() - 1.0).abs() < 1e-12);
 
     let missing = Mesh::load("/nonexistent/graspq/x.stl").unwrap_err();
-    assert_eq!(missing.kind(), "Degenerate");
-    assert!(missing.to_string().contains("cannot read mesh"));
+    assert_eq!(missing.kind(), "Io");
+    assert!(
+        matches!(&missing, GraspqError::Io { io_kind, errno: Some(2), .. } if *io_kind == std::io::ErrorKind::NotFound),
+        "{missing:?}"
+    );
+    assert_eq!(
+        missing.to_string(),
+        "cannot read /nonexistent/graspq/x.stl: No such file or directory"
+    );
 }
 
 #[test]
@@ -483,7 +491,7 @@ proptest! {
         prop_assert!((m1.volume() - m0.volume()).abs() < 1e-9 * m0.volume());
         prop_assert!((m1.center_of_mass() - (rot * m0.center_of_mass() + t)).norm() < 1e-9);
         prop_assert!((m1.max_radius() - m0.max_radius()).abs() < 1e-9);
-        let (a, b) = (m0.sample_contacts(20, 5), m1.sample_contacts(20, 5));
+        let (a, b) = (m0.sample_contacts(20, 5).unwrap(), m1.sample_contacts(20, 5).unwrap());
         for (p, q) in a.iter().zip(&b) {
             prop_assert!((rot * p.point + t - q.point).norm() < 1e-9);
             prop_assert!((rot * p.normal - q.normal).norm() < 1e-9);

@@ -98,7 +98,7 @@ fn frictionless_pairs_have_zero_stiffness_and_batch_matches_single_scores() {
     assert!(s.invariant.unwrap().w1.d >= 0.0);
 
     let models = [ContactModel::Sfcl { mu: 0.3, mu_s: 0.4 }; 4];
-    let pts = mesh.sample_contacts(4 * 40, 11);
+    let pts = mesh.sample_contacts(4 * 40, 11).unwrap();
     let grasps: Vec<Vec<SpatialContact>> = pts
         .chunks_exact(4)
         .map(|c| {
@@ -175,7 +175,12 @@ fn mesh_search_trials_return_the_grasps_they_scored() {
     ))
     .unwrap();
     let models = vec![ContactModel::Pcwf { mu: 0.5 }; 4];
-    let initial: Vec<Point3<f64>> = mug.sample_contacts(4, 5).iter().map(|p| p.point).collect();
+    let initial: Vec<Point3<f64>> = mug
+        .sample_contacts(4, 5)
+        .unwrap()
+        .iter()
+        .map(|p| p.point)
+        .collect();
     let opts = SearchOptions {
         starts: 24,
         seed: 3,

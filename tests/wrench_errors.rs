@@ -141,7 +141,12 @@ fn batch_shape_and_indexed_errors() {
         options: DistanceOptions::default(),
     };
     let e = distance_batch(&spec, Some(1)).unwrap_err();
-    assert!(matches!(e, GraspqError::NotUnit { index: 1, .. }), "{e}");
+    assert!(
+        matches!(&e, GraspqError::InGrasp { grasp: 0, source } if matches!(**source, GraspqError::NotUnit { index: 1, .. })),
+        "{e}"
+    );
+    assert_eq!(e.kind(), "NotUnit");
+    assert!(e.to_string().starts_with("normals[0, 1] has norm 2"), "{e}");
     let e = distance_batch(
         &BatchSpec {
             normals: &n[..3],

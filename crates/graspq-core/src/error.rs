@@ -1,12 +1,15 @@
 //! The one error type of graspq. Every public fallible function returns [`Result`].
 //!
-//! Policy (DESIGN.md, "Bad input"): a user's input never panics, hangs or yields a silent NaN.
+//! Policy: a user's input never panics, hangs or yields a silent NaN.
 //! Each variant names the offending item (e.g. `"normals"`), its index and the offending value,
 //! so the message alone tells the user what to fix. Outcomes such as "not force closure" or
 //! "no admissible edge triplet" are values in results, never errors.
 //!
 //! Every variant has a stable [`GraspqError::kind`] name; the Python bindings raise a
-//! `ValueError` subclass of that name carrying the same message.
+//! `ValueError` subclass of that name carrying the same message, except `Io` (an `OSError`
+//! chosen by the error number: `FileNotFoundError`, `PermissionError`, ...) and `Interrupted`
+//! (`KeyboardInterrupt`). [`GraspqError::InGrasp`] is context, not a kind: it has the kind of
+//! the error it wraps.
 
 /// Result alias used throughout graspq.
 pub type Result<T> = std::result::Result<T, GraspqError>;
@@ -116,8 +119,92 @@ pub enum GraspqError {
         /// The accepted absolute dot product.
         tolerance: f64,
     },
-    // ---- fixture (LBR V) ----------------------------------------------------------------
-    // ---- solver -------------------------------------------------------------------------
+    // ---- names, files, resources, interruption -------------------------------------------
+    /// A name (criterion, contact model, objective, ...) that graspq does not know.
+    #[error("{item} {got:?} is not known; expected one of {expected}")]
+    UnknownName {
+        /// What the name selects, e.g. `"criterion"`, `"contact"`.
+        item: String,
+        /// The string given, verbatim.
+        got: String,
+        /// The accepted names, e.g. `"\"w1\", \"wm\""`.
+        expected: String,
+    },
+    /// A file that cannot be opened, read or written (Python: `OSError`, e.g.
+    /// `FileNotFoundError`; the CLI: one line).
+    #[error("cannot {operation} {path}: {message}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// `"read"` or `"write"`.
+        operation: String,
+        /// The kind of I/O failure.
+        io_kind: std::io::ErrorKind,
+        /// The operating system's error number, when there is one.
+        errno: Option<i32>,
+        /// The system's description, e.g. `"No such file or directory"`.
+        message: String,
+    },
+    /// A file (or text) that was read but is not valid input, e.g. a malformed OBJ.
+    #[error("cannot parse {item}: {reason}")]
+    Parse {
+        /// What was parsed, e.g. the path of a mesh file.
+        item: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A request that would allocate or spawn more than a documented limit
+    /// ([`crate::limits`]); refused before any allocation.
+    #[error("{item} = {requested} exceeds the limit of {limit}: {cost}")]
+    ResourceLimit {
+        /// The argument, e.g. `"n"`, `"cone_edges"`, `"threads"`.
+        item: String,
+        /// What was asked for (a count).
+        requested: u128,
+        /// The largest count accepted.
+        limit: u128,
+        /// What the request would cost, e.g. `"1000000000 samples would need 48.0 GB"`.
+        cost: String,
+    },
+    /// The work was cancelled through its [`crate::control::Control`] (Python:
+    /// `KeyboardInterrupt`; Ctrl-C).
+    #[error("interrupted")]
+    Interrupted,
+    /// An error of one grasp of a batch: `source` names the contact within the grasp, the
+    /// message names both as the caller indexed them (e.g. `normals[7, 2]`, or
+    /// `grasp 7: contacts is degenerate: ...`). Its [`GraspqError::kind`] is the kind of
+    /// `source`, so it is raised as the same Python class.
+    #[error("{}", in_grasp_message(*grasp, source))]
+    InGrasp {
+        /// Index of the grasp in the batch.
+        grasp: usize,
+        /// The error of that grasp.
+        source: Box<GraspqError>,
+    },
+}
+
+/// `item[index]` of the variants whose message starts with it, else `None`.
+fn indexed_item(e: &GraspqError) -> Option<(&str, usize)> {
+    match e {
+        GraspqError::NonFinite { item, index, .. }
+        | GraspqError::OutOfRange { item, index, .. }
+        | GraspqError::NotUnit { item, index, .. }
+        | GraspqError::NotOrthogonal { item, index, .. } => Some((item, *index)),
+        _ => None,
+    }
+}
+
+/// The message of [`GraspqError::InGrasp`]: `item[g, i] ...` for an error of contact `i`,
+/// `grasp g: ...` otherwise.
+fn in_grasp_message(grasp: usize, source: &GraspqError) -> String {
+    let text = source.to_string();
+    if let Some((item, index)) = indexed_item(source) {
+        let prefix = format!("{item}[{index}]");
+        if let Some(rest) = text.strip_prefix(&prefix) {
+            return format!("{item}[{grasp}, {index}]{rest}");
+        }
+    }
+    format!("grasp {grasp}: {text}")
 }
 
 impl GraspqError {
@@ -133,6 +220,12 @@ impl GraspqError {
             GraspqError::NotUnit { .. } => "NotUnit",
             GraspqError::Degenerate { .. } => "Degenerate",
             GraspqError::NotOrthogonal { .. } => "NotOrthogonal",
+            GraspqError::UnknownName { .. } => "UnknownName",
+            GraspqError::Io { .. } => "Io",
+            GraspqError::Parse { .. } => "Parse",
+            GraspqError::ResourceLimit { .. } => "ResourceLimit",
+            GraspqError::Interrupted => "Interrupted",
+            GraspqError::InGrasp { source, .. } => source.kind(),
         }
     }
 
@@ -147,7 +240,52 @@ impl GraspqError {
         "NotUnit",
         "Degenerate",
         "NotOrthogonal",
+        "UnknownName",
+        "Io",
+        "Parse",
+        "ResourceLimit",
+        "Interrupted",
     ];
+
+    /// An [`GraspqError::Io`] error of `operation` (`"read"`, `"write"`) on `path`.
+    pub fn io(path: &std::path::Path, operation: &str, e: &std::io::Error) -> GraspqError {
+        let errno = e.raw_os_error();
+        let mut message = e.to_string();
+        // std appends " (os error N)"; the number is kept in `errno`.
+        if let Some(n) = errno
+            && let Some(m) = message.strip_suffix(&format!(" (os error {n})"))
+        {
+            message = m.to_string();
+        }
+        GraspqError::Io {
+            path: path.display().to_string(),
+            operation: operation.to_string(),
+            io_kind: e.kind(),
+            errno,
+            message,
+        }
+    }
+
+    /// An [`GraspqError::UnknownName`] error listing `accepted` (quoted, in order).
+    pub fn unknown_name(item: &str, got: &str, accepted: &[&str]) -> GraspqError {
+        GraspqError::UnknownName {
+            item: item.to_string(),
+            got: got.to_string(),
+            expected: accepted
+                .iter()
+                .map(|a| format!("{a:?}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
+
+    /// This error as the error of grasp `grasp` of a batch ([`GraspqError::InGrasp`]).
+    pub fn in_grasp(self, grasp: usize) -> GraspqError {
+        GraspqError::InGrasp {
+            grasp,
+            source: Box::new(self),
+        }
+    }
 }
 
 #[cfg(test)]

@@ -13,12 +13,16 @@
 //!   for the best contacts (parametric and on meshes).
 //! * [`solve`] — the only module that talks to the conic solver (clarabel).
 //! * [`error`] — the one error type, [`GraspqError`].
+//! * [`limits`] — the largest requests accepted (checked before allocating).
+//! * [`control`] — cancellation and progress of long calls ([`control::Control`]).
 //!
 //! Planar and spatial problems are distinct types (`Planar*` / `Spatial*`), never a runtime flag.
+pub mod control;
 pub mod error;
 pub mod fixture;
 pub mod geometry;
 pub mod grasp_search;
+pub mod limits;
 pub mod mesh;
 pub mod solve;
 pub mod stiffness;

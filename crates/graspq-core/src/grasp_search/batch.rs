@@ -3,6 +3,7 @@
 use super::object::ObjectGeometry;
 use super::score::{GraspScore, ScoreOptions, score};
 use crate::Result;
+use crate::control::Control;
 use crate::wrench::SpatialContact;
 use rayon::prelude::*;
 
@@ -16,5 +17,33 @@ pub fn score_batch(
         .par_iter()
         .with_max_len(1) // heavy-tailed per-grasp cost: one grasp per task
         .map(|contacts| score(object, contacts, opts))
+        .collect()
+}
+
+/// Scores every grasp, checking `control` between grasps (one progress step each): all the
+/// scores, or the error of the first bad grasp as [`crate::GraspqError::InGrasp`] (its index
+/// `g`), or `Interrupted`.
+pub fn score_batch_checked(
+    object: &ObjectGeometry,
+    grasps: &[Vec<SpatialContact>],
+    opts: &ScoreOptions,
+    control: &Control,
+) -> Result<Vec<GraspScore>> {
+    control.begin(grasps.len() as u64);
+    let scores: Vec<Result<GraspScore>> = grasps
+        .par_iter()
+        .with_max_len(1)
+        .map(|contacts| {
+            control.check()?;
+            let s = score(object, contacts, opts);
+            control.step()?;
+            s
+        })
+        .collect();
+    control.check()?;
+    scores
+        .into_iter()
+        .enumerate()
+        .map(|(g, s)| s.map_err(|e| e.in_grasp(g)))
         .collect()
 }

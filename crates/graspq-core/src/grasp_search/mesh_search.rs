@@ -159,14 +159,8 @@ pub fn optimize_on_mesh(
             got: format!("({}, 3)", initial.len()),
         });
     }
-    if opts.starts == 0 {
-        return Err(GraspqError::OutOfRange {
-            item: "starts".into(),
-            index: 0,
-            requirement: ">= 1".into(),
-            value: 0.0,
-        });
-    }
+    opts.validate()?;
+    crate::limits::check_contacts(models.len())?;
     for (i, m) in models.iter().enumerate() {
         m.validate(i)?;
     }
@@ -181,18 +175,24 @@ pub fn optimize_on_mesh(
                 first.clone()
             } else {
                 let seed = SeededRng::fork(opts.seed, s as u64).next_u64();
-                mesh.sample_contacts(models.len(), seed)
-                    .into_iter()
+                mesh.sample_iter(seed)
+                    .take(models.len())
                     .map(|p| mesh.settle(p))
                     .collect()
             }
         })
         .collect();
+    opts.control.begin(starts.len() as u64);
     let history: Vec<Trial> = starts
         .into_par_iter()
         .with_max_len(1) // trials differ widely in cost: one per task
-        .map(|s| local_search(mesh, models, s, opts))
-        .collect();
+        .map(|s| {
+            opts.control.check()?;
+            let t = local_search(mesh, models, s, opts);
+            opts.control.step()?;
+            Ok(t)
+        })
+        .collect::<Result<_>>()?;
     let best = (0..history.len())
         .min_by(|&a, &b| history[a].value.total_cmp(&history[b].value))
         .unwrap_or(0);

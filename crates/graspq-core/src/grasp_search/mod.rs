@@ -19,7 +19,7 @@ pub mod score;
 pub mod sensitivity;
 pub mod zq_hammer;
 
-pub use batch::score_batch;
+pub use batch::{score_batch, score_batch_checked};
 pub use criterion::{Evaluation, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds};
 pub use mesh_search::optimize_on_mesh;
 pub use object::{ObjectGeometry, PRIMITIVE_RESOLUTION};

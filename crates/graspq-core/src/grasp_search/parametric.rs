@@ -3,6 +3,8 @@
 //! through the closed-form support-function gradients and the surface parametrisation.
 use super::criterion::{SearchCriterion, evaluate, evaluate_near, exceeds};
 use super::optimizer::{LocalMin, minimize_box_screened};
+use crate::control::Control;
+use crate::limits;
 use crate::mesh::{ContactFrame, Primitive, SeededRng, Surface};
 use crate::wrench::{ContactModel, DistanceOptions};
 use crate::{GraspqError, Result};
@@ -42,6 +44,9 @@ pub struct SearchOptions {
     /// ([`super::optimizer`]; default). `false` certifies every point, e.g. as a baseline (a
     /// `W_c^M` hammer trial then takes about 2.8× as long).
     pub local_look: bool,
+    /// Cancellation and progress: checked before each screening candidate and each start
+    /// (one progress step per start); a cancelled search returns `Interrupted`.
+    pub control: Control,
 }
 
 impl Default for SearchOptions {
@@ -54,7 +59,43 @@ impl Default for SearchOptions {
             screen: 16,
             distance: search_distance_options(),
             local_look: true,
+            control: Control::default(),
         }
+    }
+}
+
+impl SearchOptions {
+    /// Checks the counts a caller chose: `1 ≤ starts ≤ MAX_SEARCH_STARTS`,
+    /// `max_iter ≤ MAX_SEARCH_ITER`, `screen · (starts − 1) ≤ MAX_SCREEN_CANDIDATES`
+    /// ([`crate::limits`]).
+    pub fn validate(&self) -> Result<()> {
+        if self.starts == 0 {
+            return Err(GraspqError::OutOfRange {
+                item: "starts".into(),
+                index: 0,
+                requirement: ">= 1".into(),
+                value: 0.0,
+            });
+        }
+        let starts = self.starts as u128;
+        limits::check("starts", starts, limits::MAX_SEARCH_STARTS as u128, || {
+            format!("{starts} local searches would be run and kept in the history")
+        })?;
+        let iter = self.max_iter as u128;
+        limits::check("max_iter", iter, limits::MAX_SEARCH_ITER as u128, || {
+            format!("each of {starts} starts could take {iter} steps")
+        })?;
+        let cands = (self.screen as u128).saturating_mul(starts - 1);
+        limits::check(
+            "screen",
+            cands,
+            limits::MAX_SCREEN_CANDIDATES as u128,
+            || {
+                format!(
+                    "screen * (starts - 1) = {cands} candidate grasps would be evaluated and kept"
+                )
+            },
+        )
     }
 }
 
@@ -207,7 +248,8 @@ fn value_and_gradient(
 /// Maximises the grasp quality over the contacts' surface parameters (minimises `d`, or
 /// maximises `Q`) from `initial` (flattened parameters) and `opts.starts − 1` seeded random
 /// starts, in parallel. Errors: bounds of the wrong length, non-finite or inverted bounds, an
-/// initial point of the wrong length, zero starts.
+/// initial point of the wrong length, counts beyond [`SearchOptions::validate`], `Interrupted`
+/// when `opts.control` is cancelled (checked between starts).
 pub fn optimize_parametric(
     contacts: &[ParamContact],
     initial: &[f64],
@@ -219,14 +261,8 @@ pub fn optimize_parametric(
             min: 1,
         });
     }
-    if opts.starts == 0 {
-        return Err(GraspqError::OutOfRange {
-            item: "starts".into(),
-            index: 0,
-            requirement: ">= 1".into(),
-            value: 0.0,
-        });
-    }
+    opts.validate()?;
+    crate::limits::check_contacts(contacts.len())?;
     let mut lo = Vec::new();
     let mut hi = Vec::new();
     for (j, c) in contacts.iter().enumerate() {
@@ -298,10 +334,11 @@ pub fn optimize_parametric(
         let mut cands: Vec<(f64, Vec<f64>)> = (1..=opts.screen * (opts.starts - 1))
             .into_par_iter()
             .map(|k| {
+                opts.control.check()?;
                 let x = uniform(k);
-                (value(&x), x)
+                Ok((value(&x), x))
             })
-            .collect();
+            .collect::<Result<_>>()?;
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
         starts.extend(cands.into_iter().take(opts.starts - 1).map(|c| c.1));
     }
@@ -318,10 +355,12 @@ pub fn optimize_parametric(
                 })
             })
     };
+    opts.control.begin(starts.len() as u64);
     let history: Vec<Trial> = starts
         .par_iter()
         .with_max_len(1) // trials differ widely in cost: one per task
         .map(|x0| {
+            opts.control.check()?;
             let x0c: Vec<f64> = (0..x0.len()).map(|i| x0[i].clamp(lo[i], hi[i])).collect();
             let LocalMin {
                 x,
@@ -332,7 +371,8 @@ pub fn optimize_parametric(
                 local_looks,
                 iterations,
             } = minimize_box_screened(f, screen, look, &x0c, &lo, &hi, opts.max_iter);
-            Trial {
+            opts.control.step()?;
+            Ok(Trial {
                 start: x0.clone(),
                 start_value,
                 params: x,
@@ -341,9 +381,9 @@ pub fn optimize_parametric(
                 screened,
                 local_looks,
                 iterations,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let best = (0..history.len())
         .min_by(|&a, &b| history[a].value.total_cmp(&history[b].value))
         .unwrap_or(0);

@@ -23,7 +23,8 @@ impl Mesh {
     /// area, a grasp axis `d` uniformly within its friction cone (half-angle `atan μ`), the
     /// axis is cast through the object to its exit `b`, and the pair is kept when `−d` lies in
     /// `b`'s friction cone too. Stops after `64·n` attempts, so fewer than `n` pairs may come
-    /// back for objects that have few (an outcome, not an error). Seeded and reproducible.
+    /// back for objects that have few (an outcome, not an error). Seeded and reproducible. `n`
+    /// beyond [`crate::limits::MAX_ANTIPODAL_PAIRS`] is refused (`ResourceLimit`).
     pub fn sample_antipodal(&self, n: usize, mu: f64, seed: u64) -> Result<Vec<AntipodalPair>> {
         if !mu.is_finite() {
             return Err(GraspqError::NonFinite {
@@ -40,6 +41,17 @@ impl Mesh {
                 value: mu,
             });
         }
+        crate::limits::check(
+            "n",
+            n as u128,
+            crate::limits::MAX_ANTIPODAL_PAIRS as u128,
+            || {
+                format!(
+                    "{n} pairs would take up to {} ray casts",
+                    ANTIPODAL_ATTEMPTS_PER_PAIR as u128 * n as u128
+                )
+            },
+        )?;
         let cos_max = 1.0 / (1.0 + mu * mu).sqrt();
         let (lo, hi) = self.bounds();
         let eps = 1e-9 * (hi - lo).norm();

@@ -5,34 +5,38 @@ use crate::{GraspqError, Result};
 use nalgebra::Point3;
 use std::path::Path;
 
-fn io_error(path: &Path, what: impl std::fmt::Display) -> GraspqError {
-    GraspqError::Degenerate {
-        item: "file".into(),
-        reason: format!("cannot read mesh {}: {what}", path.display()),
+fn parse_error(item: &str, what: impl std::fmt::Display) -> GraspqError {
+    GraspqError::Parse {
+        item: item.to_string(),
+        reason: what.to_string(),
     }
+}
+
+fn read(path: &Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| GraspqError::io(path, "read", &e))
 }
 
 impl Mesh {
     /// Loads an `.obj` or `.stl` file (chosen by extension, case-insensitive; other extensions
     /// are sniffed: a file starting with `solid` or of binary STL size is read as STL, anything
-    /// else as OBJ). The result is validated as by [`Mesh::new`].
+    /// else as OBJ). The result is validated as by [`Mesh::new`]. Errors: `Io` when the file
+    /// cannot be read (Python: `FileNotFoundError`, `PermissionError`, ...), `Parse` when it is
+    /// not a mesh, then the errors of [`Mesh::new`].
     pub fn load(path: impl AsRef<Path>) -> Result<Mesh> {
         let path = path.as_ref();
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
+        let bytes = read(path)?;
+        let item = path.display().to_string();
         match ext.as_deref() {
-            Some("obj") => Mesh::load_obj(path),
-            Some("stl") => Mesh::load_stl(path),
-            _ => {
-                let bytes = std::fs::read(path).map_err(|e| io_error(path, e))?;
-                if bytes.starts_with(b"solid") || is_binary_stl_size(&bytes) {
-                    Mesh::load_stl(path)
-                } else {
-                    Mesh::load_obj(path)
-                }
+            Some("obj") => Mesh::parse_obj(&bytes, &item),
+            Some("stl") => Mesh::parse_stl(&bytes, &item),
+            _ if bytes.starts_with(b"solid") || is_binary_stl_size(&bytes) => {
+                Mesh::parse_stl(&bytes, &item)
             }
+            _ => Mesh::parse_obj(&bytes, &item),
         }
     }
 
@@ -40,13 +44,28 @@ impl Mesh {
     /// positions (OBJ coordinates are read as `f32` by tobj, then widened).
     pub fn load_obj(path: impl AsRef<Path>) -> Result<Mesh> {
         let path = path.as_ref();
+        Mesh::parse_obj(&read(path)?, &path.display().to_string())
+    }
+
+    /// Loads an STL file, ASCII or binary (STL coordinates are `f32`).
+    pub fn load_stl(path: impl AsRef<Path>) -> Result<Mesh> {
+        let path = path.as_ref();
+        Mesh::parse_stl(&read(path)?, &path.display().to_string())
+    }
+
+    /// Parses the text of an OBJ file (`item` names it in errors, e.g. its path). Material
+    /// libraries are not read.
+    pub fn parse_obj(bytes: &[u8], item: &str) -> Result<Mesh> {
         let opts = tobj::LoadOptions {
             triangulate: true,
             single_index: false,
             ignore_points: true,
             ignore_lines: true,
         };
-        let (models, _materials) = tobj::load_obj(path, &opts).map_err(|e| io_error(path, e))?;
+        let mut reader = std::io::BufReader::new(bytes);
+        let (models, _materials) =
+            tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+                .map_err(|e| parse_error(item, e))?;
         let mut vertices = Vec::new();
         let mut faces = Vec::new();
         for m in &models {
@@ -68,12 +87,29 @@ impl Mesh {
         Mesh::new(vertices, faces)
     }
 
-    /// Loads an STL file, ASCII or binary (STL coordinates are `f32`).
-    pub fn load_stl(path: impl AsRef<Path>) -> Result<Mesh> {
-        let path = path.as_ref();
-        let file = std::fs::File::open(path).map_err(|e| io_error(path, e))?;
-        let mut reader = std::io::BufReader::new(file);
-        let stl = stl_io::read_stl(&mut reader).map_err(|e| io_error(path, e))?;
+    /// Parses an STL file, ASCII or binary (`item` names it in errors). A binary file must be
+    /// exactly as long as its header's triangle count says (checked before anything is
+    /// allocated for the triangles).
+    pub fn parse_stl(bytes: &[u8], item: &str) -> Result<Mesh> {
+        let ascii = bytes.starts_with(b"solid") && !is_binary_stl_size(bytes);
+        if !ascii && !is_binary_stl_size(bytes) {
+            let reason = if bytes.len() < 84 {
+                format!(
+                    "a binary STL has at least 84 bytes, this has {}",
+                    bytes.len()
+                )
+            } else {
+                let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+                format!(
+                    "a binary STL of {n} triangles has {} bytes, this has {}",
+                    84 + 50 * n,
+                    bytes.len()
+                )
+            };
+            return Err(parse_error(item, reason));
+        }
+        let mut reader = std::io::Cursor::new(bytes);
+        let stl = stl_io::read_stl(&mut reader).map_err(|e| parse_error(item, e))?;
         let vertices = stl
             .vertices
             .iter()
@@ -86,7 +122,7 @@ impl Mesh {
 
 fn is_binary_stl_size(bytes: &[u8]) -> bool {
     bytes.len() >= 84 && {
-        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
-        bytes.len() == 84 + 50 * n
+        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+        bytes.len() as u64 == 84 + 50 * n
     }
 }

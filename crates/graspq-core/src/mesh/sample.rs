@@ -2,6 +2,8 @@
 //! (inverse-CDF face choice, square-root barycentric mapping; Osada et al. 2002, eq. 1).
 use super::rng::SeededRng;
 use super::triangle_mesh::Mesh;
+use crate::Result;
+use crate::limits::{self, MAX_SAMPLES};
 use nalgebra::{Point3, Vector3};
 
 /// A point on the surface with its unit inward normal and the face it lies on.
@@ -40,15 +42,24 @@ impl Mesh {
     }
 
     /// `n` points distributed uniformly by area over the surface, with unit inward normals.
-    /// The same `seed` gives the same points.
-    pub fn sample_contacts(&self, n: usize, seed: u64) -> Vec<SurfacePoint> {
+    /// The same `seed` gives the same points (the first `n` of [`Mesh::sample_iter`]).
+    /// `n` beyond [`MAX_SAMPLES`] is refused (`ResourceLimit`) before allocating.
+    pub fn sample_contacts(&self, n: usize, seed: u64) -> Result<Vec<SurfacePoint>> {
+        limits::check("n", n as u128, MAX_SAMPLES as u128, || {
+            let b = n as u128 * std::mem::size_of::<SurfacePoint>() as u128;
+            format!("{n} samples would need {}", limits::bytes(b))
+        })?;
+        Ok(self.sample_iter(seed).take(n).collect())
+    }
+
+    /// The endless seeded stream of area-weighted samples that [`Mesh::sample_contacts`]
+    /// takes its first `n` from: for callers that write samples out as they come (no limit).
+    pub fn sample_iter(&self, seed: u64) -> impl Iterator<Item = SurfacePoint> + '_ {
         let mut rng = SeededRng::new(seed);
-        (0..n)
-            .map(|_| {
-                let face = self.face_at_area_fraction(rng.uniform());
-                let (u1, u2) = (rng.uniform(), rng.uniform());
-                self.point_on_face(face, u1, u2)
-            })
-            .collect()
+        std::iter::repeat_with(move || {
+            let face = self.face_at_area_fraction(rng.uniform());
+            let (u1, u2) = (rng.uniform(), rng.uniform());
+            self.point_on_face(face, u1, u2)
+        })
     }
 }

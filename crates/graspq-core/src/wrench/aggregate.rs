@@ -30,12 +30,7 @@ impl std::str::FromStr for Criterion {
         match s.to_ascii_lowercase().as_str() {
             "w1" => Ok(Criterion::W1),
             "wm" => Ok(Criterion::WM),
-            _ => Err(GraspqError::OutOfRange {
-                item: "criterion".into(),
-                index: 0,
-                requirement: "\"w1\" or \"wm\"".into(),
-                value: f64::NAN,
-            }),
+            _ => Err(GraspqError::unknown_name("criterion", s, &["w1", "wm"])),
         }
     }
 }

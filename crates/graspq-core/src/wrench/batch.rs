@@ -7,7 +7,10 @@ use super::aggregate::Criterion;
 use super::contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact};
 use super::distance::DistanceOptions;
 use super::grasp_matrix::{PlanarGrasp, SpatialGrasp, TorqueFrame};
+use super::support::Cone;
+use crate::control::Control;
 use crate::error::{GraspqError, Result};
+use crate::limits;
 use nalgebra::{Vector2, Vector3};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
@@ -27,6 +30,16 @@ pub enum BatchContact {
 }
 
 impl BatchContact {
+    /// The name of the kind: `"fpc"`, `"pcwf"`, `"sfcl"` or `"sfce"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            BatchContact::Fpc => "fpc",
+            BatchContact::Pcwf => "pcwf",
+            BatchContact::Sfcl => "sfcl",
+            BatchContact::Sfce => "sfce",
+        }
+    }
+
     /// The spatial contact model of this kind with friction `mu` and torsion limit `mu_s`
     /// (`mu` is ignored for FPC, `mu_s` for FPC and PCwF).
     pub fn spatial_model(self, mu: f64, mu_s: f64) -> ContactModel {
@@ -47,12 +60,11 @@ impl std::str::FromStr for BatchContact {
             "pcwf" => Ok(BatchContact::Pcwf),
             "sfcl" => Ok(BatchContact::Sfcl),
             "sfce" => Ok(BatchContact::Sfce),
-            _ => Err(GraspqError::OutOfRange {
-                item: "contact".into(),
-                index: 0,
-                requirement: "one of \"fpc\", \"pcwf\", \"sfcl\", \"sfce\"".into(),
-                value: f64::NAN,
-            }),
+            _ => Err(GraspqError::unknown_name(
+                "contact",
+                s,
+                &["fpc", "pcwf", "sfcl", "sfce"],
+            )),
         }
     }
 }
@@ -119,6 +131,67 @@ fn broadcast<'v>(
     }
 }
 
+/// Checks every entry of a broadcast coefficient array (`μ` or `μ_s`: finite, `≥ 0`) and names
+/// a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per grasp) or
+/// `mu[g, i]` (one per contact).
+fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize) -> Result<()> {
+    for (j, &x) in v.iter().enumerate() {
+        let (grasp, index) = match v.len() {
+            1 => (None, 0),
+            n if n == b => (None, j),
+            _ => (Some(j / m), j % m),
+        };
+        let e = if !x.is_finite() {
+            GraspqError::NonFinite {
+                item: item.into(),
+                index,
+                value: x,
+            }
+        } else if x < 0.0 {
+            GraspqError::OutOfRange {
+                item: item.into(),
+                index,
+                requirement: ">= 0".into(),
+                value: x,
+            }
+        } else {
+            continue;
+        };
+        return Err(match grasp {
+            Some(g) => e.in_grasp(g),
+            None => e,
+        });
+    }
+    Ok(())
+}
+
+/// Checks the classic frame's torque origin and length scale once for the whole batch.
+fn check_frame(origin: Option<&[f64]>, length: Option<f64>) -> Result<()> {
+    for (k, &o) in origin.unwrap_or(&[]).iter().enumerate() {
+        if !o.is_finite() {
+            return Err(GraspqError::NonFinite {
+                item: "torque_origin".into(),
+                index: k,
+                value: o,
+            });
+        }
+    }
+    match length {
+        Some(l) if !l.is_finite() => Err(GraspqError::NonFinite {
+            item: "length_scale".into(),
+            index: 0,
+            value: l,
+        }),
+        Some(l) if l <= 0.0 => Err(GraspqError::OutOfRange {
+            item: "length_scale".into(),
+            index: 0,
+            requirement: "> 0".into(),
+            value: l,
+        }),
+        _ => Ok(()),
+    }
+}
+
 fn shape(item: &str, got: usize, want: usize, desc: String) -> Result<()> {
     if got != want {
         return Err(GraspqError::Shape {
@@ -130,9 +203,46 @@ fn shape(item: &str, got: usize, want: usize, desc: String) -> Result<()> {
     Ok(())
 }
 
-/// `d(0, W)` for every grasp of the batch, in parallel. Input errors name the flat contact index
-/// `g·m + i`.
+/// Checks a caller's thread count: `1 ..= MAX_THREADS` ([`crate::limits::MAX_THREADS`]).
+pub fn check_threads(threads: usize) -> Result<()> {
+    if threads == 0 {
+        return Err(GraspqError::OutOfRange {
+            item: "threads".into(),
+            index: 0,
+            requirement: ">= 1".into(),
+            value: 0.0,
+        });
+    }
+    limits::check(
+        "threads",
+        threads as u128,
+        limits::MAX_THREADS as u128,
+        || format!("a pool of {threads} threads would be started and kept for the process"),
+    )
+}
+
+/// The grasps of a batch, built on demand from the flat arrays.
+enum Built {
+    Spatial(SpatialGrasp),
+    Planar(PlanarGrasp),
+}
+
+/// `d(0, W)` for every grasp of the batch, in parallel ([`distance_batch_with`] without a
+/// [`Control`]).
 pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<BatchResult> {
+    distance_batch_with(spec, threads, &Control::default())
+}
+
+/// `d(0, W)` for every grasp of the batch, in parallel, checking `control` between grasps
+/// (one progress step per grasp). Errors name entries as the caller indexed them: `mu[g]` or
+/// `mu[g, i]` as `mu` was broadcast, `normals[g, i]` for contact `i` of grasp `g`, and
+/// `grasp g: ...` for a grasp that is degenerate as a whole ([`GraspqError::InGrasp`]); when
+/// several grasps are bad, the first one is reported.
+pub fn distance_batch_with(
+    spec: &BatchSpec<'_>,
+    threads: Option<usize>,
+    control: &Control,
+) -> Result<BatchResult> {
     let (b, m, dim) = (spec.grasps, spec.contacts, spec.dim);
     if dim != 2 && dim != 3 {
         return Err(GraspqError::Shape {
@@ -146,6 +256,12 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
             item: "contacts".into(),
             min: 1,
         });
+    }
+    if let Some(t) = threads {
+        check_threads(t)?;
+    }
+    if let Cone::Linearised { edges } = spec.options.cone {
+        Cone::linearised(edges)?;
     }
     let n = b * m * dim;
     shape("points", spec.points.len(), n, format!("({b}, {m}, {dim})"))?;
@@ -161,25 +277,29 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
     if let Some(o) = spec.torque_origin {
         shape("torque_origin", o.len(), dim, format!("({dim},)"))?;
     }
+    check_frame(spec.torque_origin, spec.length_scale)?;
     if dim == 2 && matches!(spec.contact, BatchContact::Sfcl | BatchContact::Sfce) {
-        return Err(GraspqError::OutOfRange {
+        return Err(GraspqError::UnknownName {
             item: "contact".into(),
-            index: 0,
-            requirement: "\"fpc\" or \"pcwf\" for planar grasps".into(),
-            value: f64::NAN,
+            got: spec.contact.name().into(),
+            expected: "\"fpc\", \"pcwf\" (planar grasps have no soft fingers)".into(),
         });
     }
     let mu = broadcast("mu", spec.mu, b, m)?;
     let soft = matches!(spec.contact, BatchContact::Sfcl | BatchContact::Sfce);
+    if spec.contact != BatchContact::Fpc {
+        check_coefficients("mu", spec.mu, b, m)?;
+    }
     let mu_s = if soft {
+        check_coefficients("mu_s", spec.mu_s, b, m)?;
         Some(broadcast("mu_s", spec.mu_s, b, m)?)
     } else {
         None
     };
     let wdim = if dim == 3 { 6 } else { 3 };
 
-    let one = |g: usize| -> Result<(f64, Vec<f64>, bool)> {
-        // contact i of grasp g in a flat (B, m, k) array, borrowed
+    // Grasp g, its contacts named by their index i within the grasp.
+    let build = |g: usize| -> Result<Built> {
         fn row(a: &[f64], j: usize, k: usize) -> &[f64] {
             &a[j * k..(j + 1) * k]
         }
@@ -194,11 +314,10 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
                     .map(|t| Vector3::from_column_slice(at(t, i, 3)));
                 let ms = mu_s.as_ref().map_or(0.0, |f| f(g, i));
                 let model = spec.contact.spatial_model(mu(g, i), ms);
-                cs.push(SpatialContact::new_indexed(g * m + i, p, nn, model, t)?);
+                cs.push(SpatialContact::new_indexed(i, p, nn, model, t)?);
             }
             let frame = TorqueFrame::from_options(spec.torque_origin, spec.length_scale);
-            let r = SpatialGrasp::new(cs, frame)?.distance_with(spec.criterion, &spec.options);
-            Ok((r.d, r.u.as_slice().to_vec(), r.force_closure))
+            Ok(Built::Spatial(SpatialGrasp::new(cs, frame)?))
         } else {
             let mut cs = Vec::with_capacity(m);
             for i in 0..m {
@@ -208,35 +327,46 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
                     BatchContact::Fpc => PlanarModel::Fpc,
                     _ => PlanarModel::Pcwf { mu: mu(g, i) },
                 };
-                cs.push(PlanarContact::new_indexed(g * m + i, p, nn, model)?);
+                cs.push(PlanarContact::new_indexed(i, p, nn, model)?);
             }
             let frame = TorqueFrame::from_options(spec.torque_origin, spec.length_scale);
-            let r = PlanarGrasp::new(cs, frame)?.distance_with(spec.criterion, &spec.options);
-            Ok((r.d, r.u.as_slice().to_vec(), r.force_closure))
+            Ok(Built::Planar(PlanarGrasp::new(cs, frame)?))
         }
+    };
+    let one = |g: usize| -> Result<(f64, Vec<f64>, bool)> {
+        control.step()?;
+        let grasp = build(g).map_err(|e| e.in_grasp(g))?;
+        Ok(match grasp {
+            Built::Spatial(s) => {
+                let r = s.distance_with(spec.criterion, &spec.options);
+                (r.d, r.u.as_slice().to_vec(), r.force_closure)
+            }
+            Built::Planar(p) => {
+                let r = p.distance_with(spec.criterion, &spec.options);
+                (r.d, r.u.as_slice().to_vec(), r.force_closure)
+            }
+        })
     };
     // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take 30× the
     // median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread idle.
-    let run = || {
+    // Building a grasp is cheap next to its distance, so the first bad grasp is found by a
+    // pass of builds alone, and the error reported does not depend on the thread schedule.
+    let run = || -> Result<Vec<(f64, Vec<f64>, bool)>> {
+        if let Some(e) = (0..b)
+            .into_par_iter()
+            .find_map_first(|g| build(g).err().map(|e| e.in_grasp(g)))
+        {
+            return Err(e);
+        }
+        control.begin(b as u64);
         (0..b)
             .into_par_iter()
             .with_max_len(1)
             .map(one)
             .collect::<Result<Vec<_>>>()
     };
-    let rows = match threads {
-        Some(0) => {
-            return Err(GraspqError::OutOfRange {
-                item: "threads".into(),
-                index: 0,
-                requirement: ">= 1".into(),
-                value: 0.0,
-            });
-        }
-        Some(t) => match shared_pool(t) {
-            Some(pool) => pool.install(run)?,
-            None => run()?,
-        },
+    let rows = match threads.and_then(shared_pool) {
+        Some(pool) => pool.install(run)?,
         None => run()?,
     };
     let mut out = BatchResult {

@@ -5,11 +5,29 @@ use super::classic::ClassicMetrics;
 use super::distance::{Distance, DistanceOptions, distance_of};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use super::support::{Cone, contact_q, linearised_generators};
-use crate::error::Result;
+use crate::error::{GraspqError, Result};
 use nalgebra::SVector;
 
 fn q_vector<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D], cone: Cone) -> Vec<f64> {
     cols.iter().map(|c| contact_q(c, u, cone).0).collect()
+}
+
+/// A caller's direction `u` must be finite (the objective is positively homogeneous, so any
+/// finite `u`, zero included, has a value); a linearised cone must be within the limits.
+fn check_direction(u: &[f64], cone: Cone) -> Result<()> {
+    for (i, &x) in u.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(GraspqError::NonFinite {
+                item: "u".into(),
+                index: i,
+                value: x,
+            });
+        }
+    }
+    if let Cone::Linearised { edges } = cone {
+        Cone::linearised(edges)?;
+    }
+    Ok(())
 }
 
 macro_rules! grasp_api {
@@ -39,6 +57,25 @@ macro_rules! grasp_api {
             ) -> (f64, SVector<f64, $d>) {
                 let (q, g) = objective(self.columns(), &(*u).into(), criterion, cone);
                 (q, SVector::from(g))
+            }
+
+            /// [`Self::objective`] at a caller's `u`, checked: every entry finite and the cone's
+            /// edges within [`crate::limits::MAX_CONE_EDGES`] (`q(NaN)` is an error, not `inf`).
+            pub fn objective_checked(
+                &self,
+                u: &SVector<f64, $d>,
+                criterion: Criterion,
+                cone: Cone,
+            ) -> Result<(f64, SVector<f64, $d>)> {
+                check_direction(u.as_slice(), cone)?;
+                Ok(self.objective(u, criterion, cone))
+            }
+
+            /// [`Self::q_wm_enumerated`] at a caller's `u`, checked as by
+            /// [`Self::objective_checked`].
+            pub fn q_wm_enumerated_checked(&self, u: &SVector<f64, $d>, cone: Cone) -> Result<f64> {
+                check_direction(u.as_slice(), cone)?;
+                self.q_wm_enumerated(u, cone)
             }
 
             /// The per-contact support values `q_{W_i}(u)` (eqs. 42–45 or 48).

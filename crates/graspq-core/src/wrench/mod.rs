@@ -25,7 +25,7 @@ pub mod support;
 pub use aggregate::{
     Criterion, MAX_ENUMERATION_CONTACTS, WrenchSet, objective, q_w1, q_wm, q_wm_enumerated,
 };
-pub use batch::{BatchContact, BatchSpec, distance_batch};
+pub use batch::{BatchContact, BatchSpec, check_threads, distance_batch, distance_batch_with};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
 pub use distance::{

@@ -26,6 +26,29 @@ pub enum Cone {
     },
 }
 
+impl Cone {
+    /// A linearised cone of `edges` edges, checked: `3 ≤ edges ≤`
+    /// [`MAX_CONE_EDGES`](crate::limits::MAX_CONE_EDGES) (`OutOfRange` below,
+    /// `ResourceLimit` above).
+    pub fn linearised(edges: usize) -> crate::Result<Cone> {
+        if edges < 3 {
+            return Err(crate::GraspqError::OutOfRange {
+                item: "cone_edges".into(),
+                index: 0,
+                requirement: ">= 3".into(),
+                value: edges as f64,
+            });
+        }
+        crate::limits::check(
+            "cone_edges",
+            edges as u128,
+            crate::limits::MAX_CONE_EDGES as u128,
+            || format!("each support evaluation would loop over {edges} edges per contact"),
+        )?;
+        Ok(Cone::Linearised { edges })
+    }
+}
+
 /// `h_i(ν) = max_{x∈W_i} νᵀx` and a maximiser, in closed form for the exact cones (the max-form
 /// of ZQ eqs. 42–45) or by eq. 48 for linearised ones.
 #[inline]

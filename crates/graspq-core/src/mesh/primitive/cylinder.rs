@@ -90,6 +90,7 @@ impl Surface for Cylinder {
         Ok(place(&self.center, &self.rotation, frame, grad))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
+        super::surface::check_resolution(resolution)?;
         let nb = (2 * resolution).max(6);
         let (a, b) = self.radii;
         let (y0, y1) = self.y_range;

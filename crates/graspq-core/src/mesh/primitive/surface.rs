@@ -18,7 +18,8 @@ pub trait Surface {
     fn contact(&self, params: &[f64]) -> Result<ContactFrame> {
         self.contact_gradient(params).map(|(f, _)| f)
     }
-    /// A closed triangle mesh of the solid, with about `resolution` segments around.
+    /// A closed triangle mesh of the solid, with about `resolution` segments around
+    /// (`resolution` beyond [`crate::limits::MAX_RESOLUTION`] is `ResourceLimit`).
     fn to_mesh(&self, resolution: usize) -> Result<Mesh>;
 }
 
@@ -155,4 +156,13 @@ impl Surface for Primitive {
             Primitive::Cuboid(s) => s.to_mesh(resolution),
         }
     }
+}
+
+/// `resolution` of [`Surface::to_mesh`] within [`crate::limits::MAX_RESOLUTION`].
+pub(crate) fn check_resolution(resolution: usize) -> Result<()> {
+    let max = crate::limits::MAX_RESOLUTION;
+    crate::limits::check("resolution", resolution as u128, max as u128, || {
+        let t = 2 * resolution as u128 * resolution as u128;
+        format!("the mesh would have about {t} triangles")
+    })
 }
