@@ -104,18 +104,35 @@ pub fn run(args: Args) -> Result<(), String> {
     if args.repeats == 0 {
         return Err("--repeats must be >= 1".into());
     }
-    if args.edges < 3 {
-        return Err("--edges must be >= 3".into());
+    w::Cone::linearised(args.edges).map_err(|e| format!("--edges: {e}"))?;
+    for &m in &args.contacts {
+        if m == 0 {
+            return Err("--contacts: every contact count must be >= 1".into());
+        }
+        // The random grasps of one round are generated and held like samples.
+        let max = graspq_core::limits::MAX_SAMPLES / m;
+        graspq_core::limits::check("--count", args.count as u128, max as u128, || {
+            format!(
+                "{} grasps of {m} contacts would generate {} random contacts per round (at most {})",
+                args.count,
+                args.count as u128 * m as u128,
+                graspq_core::limits::MAX_SAMPLES
+            )
+        })
+        .map_err(|e| e.to_string())?;
     }
     let base = w::DistanceOptions {
         tol: args.tol,
         ..Default::default()
     };
     base.validate().map_err(|e| format!("--tol: {e}"))?;
-    let threads = args
-        .threads
-        .unwrap_or_else(rayon::current_num_threads)
-        .max(1);
+    let threads = match args.threads {
+        Some(t) => {
+            w::check_threads(t).map_err(|e| format!("--{e}"))?;
+            t
+        }
+        None => rayon::current_num_threads(),
+    };
     let variants = [
         ("w1", w::Criterion::W1, w::Cone::Exact),
         ("wm", w::Criterion::WM, w::Cone::Exact),
@@ -133,14 +150,19 @@ pub fn run(args: Args) -> Result<(), String> {
     // per variant: `repeats` rounds of two batch calls, then one per-grasp pass
     let total = (args.contacts.len() * variants.len() * (2 * args.repeats + 1)) as u64;
     let bar = ProgressBar::new(total);
+    if crate::out::quiet() {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").map_err(|e| e.to_string())?,
     );
-    println!(
+    outln!(
         "graspq bench: {} random PCwF grasps (mu = 0.5) per contact count, seed {}, tol {:e}",
-        args.count, args.seed, base.tol
+        args.count,
+        args.seed,
+        base.tol
     );
-    println!(
+    outln!(
         "{:>8} {:>9} {:>13} {:>13} {:>14} {:>7} {:>9} {:>12} {:>8}",
         "contacts",
         "criterion",
@@ -219,8 +241,8 @@ pub fn run(args: Args) -> Result<(), String> {
             );
             let med_all = median(&mut us_all).expect("count >= 1");
             let med_fc = median(&mut us_fc).map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
-            bar.suspend(|| {
-                println!(
+            bar.suspend(|| -> Result<(), String> {
+                outln!(
                     "{:>8} {:>9} {:>13} {:>13.1} {:>14.1} {:>7.2} {:>9.1} {:>12} {:>8}",
                     m,
                     name,
@@ -231,14 +253,16 @@ pub fn run(args: Args) -> Result<(), String> {
                     med_all,
                     med_fc,
                     format!("{fc}/{}", args.count)
-                )
-            });
+                );
+                Ok(())
+            })?;
         }
     }
     bar.finish_and_clear();
-    println!(
+    outln!(
         "medians of {} rounds; per-grasp medians single-threaded; tol {:e}",
-        args.repeats, base.tol
+        args.repeats,
+        base.tol
     );
     Ok(())
 }

@@ -30,11 +30,25 @@ struct ContactIn {
     #[serde(default = "default_model")]
     model: String,
     #[serde(default)]
-    mu: f64,
+    mu: Option<f64>,
     #[serde(default)]
-    mu_s: f64,
+    mu_s: Option<f64>,
     #[serde(default)]
     tangent: Option<Vec<f64>>,
+}
+
+impl ContactIn {
+    /// The coefficient `what` (`"mu"`, `"mu_s"`) of contact `i`, which its model needs: an
+    /// error naming the contact when it is missing (never a silent 0).
+    fn needs(&self, i: usize, what: &str) -> Result<f64, String> {
+        let v = if what == "mu" { self.mu } else { self.mu_s };
+        v.ok_or_else(|| {
+            format!(
+                "contacts[{i}].{what} is missing: a {:?} contact needs it",
+                self.model
+            )
+        })
+    }
 }
 
 fn default_model() -> String {
@@ -112,10 +126,7 @@ pub fn run(args: Args) -> Result<(), String> {
         .collect::<Result<_, _>>()?;
     let mut cones = vec![w::Cone::Exact];
     if let Some(n) = g.cone_edges {
-        if n < 3 {
-            return Err(format!("cone_edges must be >= 3 (got {n})"));
-        }
-        cones.push(w::Cone::Linearised { edges: n });
+        cones.push(w::Cone::linearised(n).map_err(|e| e.to_string())?);
     }
     let classic = g.torque_origin.is_some() || g.length_scale.is_some();
     if let Some(o) = &g.torque_origin
@@ -132,19 +143,24 @@ pub fn run(args: Args) -> Result<(), String> {
         for (i, c) in g.contacts.iter().enumerate() {
             let model = match c.model.as_str() {
                 "fpc" => w::ContactModel::Fpc,
-                "pcwf" => w::ContactModel::Pcwf { mu: c.mu },
+                "pcwf" => w::ContactModel::Pcwf {
+                    mu: c.needs(i, "mu")?,
+                },
                 "sfcl" => w::ContactModel::Sfcl {
-                    mu: c.mu,
-                    mu_s: c.mu_s,
+                    mu: c.needs(i, "mu")?,
+                    mu_s: c.needs(i, "mu_s")?,
                 },
                 "sfce" => w::ContactModel::Sfce {
-                    mu: c.mu,
-                    mu_s: c.mu_s,
+                    mu: c.needs(i, "mu")?,
+                    mu_s: c.needs(i, "mu_s")?,
                 },
                 m => {
-                    return Err(format!(
-                        "contacts[{i}].model is \"{m}\"; expected fpc, pcwf, sfcl or sfce"
-                    ));
+                    return Err(graspq_core::GraspqError::unknown_name(
+                        &format!("contacts[{i}].model"),
+                        m,
+                        &["fpc", "pcwf", "sfcl", "sfce"],
+                    )
+                    .to_string());
                 }
             };
             let t = match &c.tangent {
@@ -182,11 +198,16 @@ pub fn run(args: Args) -> Result<(), String> {
         for (i, c) in g.contacts.iter().enumerate() {
             let model = match c.model.as_str() {
                 "fpc" => w::PlanarModel::Fpc,
-                "pcwf" => w::PlanarModel::Pcwf { mu: c.mu },
+                "pcwf" => w::PlanarModel::Pcwf {
+                    mu: c.needs(i, "mu")?,
+                },
                 m => {
-                    return Err(format!(
-                        "contacts[{i}].model is \"{m}\"; planar contacts are fpc or pcwf"
-                    ));
+                    return Err(graspq_core::GraspqError::unknown_name(
+                        &format!("contacts[{i}].model (planar)"),
+                        m,
+                        &["fpc", "pcwf"],
+                    )
+                    .to_string());
                 }
             };
             cs.push(
@@ -221,24 +242,29 @@ pub fn run(args: Args) -> Result<(), String> {
             "isotropy": metrics.isotropy,
             "ellipsoid_volume": metrics.ellipsoid_volume,
         });
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
         );
     } else {
-        println!(
+        outln!(
             "grasp of {} {} contacts, {} form (length scale {r:.6}, torque origin {r0:?}), tol {:e}",
             g.contacts.len(),
             if planar { "planar" } else { "spatial" },
             if classic { "classic" } else { "invariant" },
             base.tol
         );
-        println!(
+        outln!(
             "{:<10} {:<14} {:>14} {:>14} {:>14} {:>10}",
-            "criterion", "cone", "d", "bound", "gap", "closure"
+            "criterion",
+            "cone",
+            "d",
+            "bound",
+            "gap",
+            "closure"
         );
         for r in &rows {
-            println!(
+            outln!(
                 "{:<10} {:<14} {:>14.8} {:>14.8} {:>14.3e} {:>10}",
                 r.criterion,
                 r.cone,
@@ -248,9 +274,11 @@ pub fn run(args: Args) -> Result<(), String> {
                 if r.force_closure { "yes" } else { "no" }
             );
         }
-        println!(
+        outln!(
             "smallest singular value {:.6}, isotropy {:.6}, ellipsoid volume {:.6e}",
-            metrics.min_singular_value, metrics.isotropy, metrics.ellipsoid_volume
+            metrics.min_singular_value,
+            metrics.isotropy,
+            metrics.ellipsoid_volume
         );
     }
     Ok(())

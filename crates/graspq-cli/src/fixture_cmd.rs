@@ -4,6 +4,7 @@
 //! Input schema (README, section "Optimal fixtures"):
 //! `{"vertices": [[x, y], …], "fingers": 3, "k": 1.0 | [k per edge], "f_total": 1.0,
 //!   "finger_radius": 0.0}` — only `vertices` is required; `--fingers` overrides `fingers`.
+use crate::out::Progress;
 use graspq_core::fixture::{self as fx, Fixture};
 use graspq_core::geometry::Polygon;
 use serde::Deserialize;
@@ -93,9 +94,12 @@ pub fn solve_file(path: &std::path::Path, fingers: Option<usize>) -> Result<Fixt
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let input: Input = serde_json::from_str(&text)
         .map_err(|e| format!("{}: invalid fixture JSON: {e}", path.display()))?;
-    let polygon = Polygon::from_rows(&input.vertices).map_err(|e| e.to_string())?;
     let count = fx::FingerCount::from_count(fingers.or(input.fingers).unwrap_or(3))
         .map_err(|e| e.to_string())?;
+    // Before the polygon's O(n²) simplicity check.
+    graspq_core::limits::check_fixture("vertices", count.get(), input.vertices.len())
+        .map_err(|e| e.to_string())?;
+    let polygon = Polygon::from_rows(&input.vertices).map_err(|e| e.to_string())?;
     let defaults = fx::FixtureOptions::new(count);
     let options = fx::FixtureOptions {
         stiffness: match input.k {
@@ -107,13 +111,20 @@ pub fn solve_file(path: &std::path::Path, fingers: Option<usize>) -> Result<Fixt
         finger_radius: input.finger_radius.unwrap_or(defaults.finger_radius),
         ..defaults
     };
-    fx::optimal_fixture(&polygon, &options).map_err(|e| e.to_string())
+    let pb = Progress::new(0, "edge combinations");
+    let options = fx::FixtureOptions {
+        control: pb.control(),
+        ..options
+    };
+    let r = fx::optimal_fixture(&polygon, &options).map_err(|e| e.to_string());
+    pb.finish();
+    r
 }
 
-fn print_table(f: &Fixture) {
-    println!("optimal {}-finger fixture: {}", f.fingers, f.status());
+fn print_table(f: &Fixture) -> Result<(), String> {
+    outln!("optimal {}-finger fixture: {}", f.fingers, f.status());
     if let Some(g) = f.grasp() {
-        println!(
+        outln!(
             "  Q = {:.6}  (σ = {:.6}, {:.6};  μ = {:.6};  μ_eq = {:.6};  limited by {})",
             g.q,
             g.sigma[0],
@@ -122,27 +133,39 @@ fn print_table(f: &Fixture) {
             g.mu_eq,
             g.limiting.as_str()
         );
-        println!(
+        outln!(
             "  centre ({:.6}, {:.6}), ρ_max = {:.6} to vertex ({:.6}, {:.6}); certified relative gap {:.1e}",
-            g.center.x, g.center.y, g.rho_max, g.farthest_vertex.x, g.farthest_vertex.y, f.gap
+            g.center.x,
+            g.center.y,
+            g.rho_max,
+            g.farthest_vertex.x,
+            g.farthest_vertex.y,
+            f.gap
         );
         for (i, x) in g.fingers.iter().enumerate() {
-            println!(
+            outln!(
                 "  finger {i}: edge {:>3} at ({:.6}, {:.6}), preload {:.6}",
-                x.edge, x.point.x, x.point.y, x.preload
+                x.edge,
+                x.point.x,
+                x.point.y,
+                x.preload
             );
         }
     }
-    println!(
+    outln!(
         "  {:<18} {:<22} {:>10} {:>10} {:>10}",
-        "edges", "status", "σ_min", "μ_eq", "Q"
+        "edges",
+        "status",
+        "σ_min",
+        "μ_eq",
+        "Q"
     );
     for c in &f.combinations {
         let mu_eq = c
             .grasp
             .as_ref()
             .map_or("-".to_string(), |g| format!("{:.6}", g.mu_eq));
-        println!(
+        outln!(
             "  {:<18} {:<22} {:>10.6} {:>10} {:>10.6}",
             format!("{:?}", c.edges),
             c.status.as_str(),
@@ -151,6 +174,7 @@ fn print_table(f: &Fixture) {
             c.q()
         );
     }
+    Ok(())
 }
 
 /// Runs the subcommand.
@@ -165,12 +189,12 @@ pub fn run(args: Args) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if args.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&to_json(&f)).expect("JSON values serialise")
         );
     } else {
-        print_table(&f);
+        print_table(&f)?;
     }
     Ok(())
 }

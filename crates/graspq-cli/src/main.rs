@@ -1,10 +1,14 @@
 //! `graspq`: the command-line face of graspq.
 //!
 //! Every subcommand is one file; this file only parses arguments and dispatches. Human-readable
-//! tables by default, JSON with `--json`. Errors print the core's message and exit with status 2.
+//! tables by default, JSON with `--json`. Errors print the core's message on one line and exit
+//! with status 2; a closed output pipe exits quietly with status 0 ([`out`]).
 use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::process::ExitCode;
 
+#[macro_use]
+mod out;
 mod bench_cmd;
 mod demo;
 mod eval_cmd;
@@ -20,6 +24,9 @@ mod svg;
     about = "Exact, frame-invariant grasp and fixture quality"
 )]
 struct Cli {
+    /// No progress bars on stderr (they are shown only on a terminal, for work over a second).
+    #[arg(long, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -42,6 +49,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    out::set_quiet(cli.quiet);
     let result = match cli.command {
         Command::Demo(a) => demo::run(a),
         Command::Stiffness(a) => stiffness_cmd::run(a),
@@ -50,10 +58,12 @@ fn main() -> ExitCode {
         Command::Fixture(a) => fixture_cmd::run(a),
         Command::Mesh(a) => mesh_cmd::run(a),
     };
-    match result {
+    match result.and_then(|()| out::flush()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("graspq: {e}");
+            // Whatever was written before the error still goes out; stderr errors are ignored.
+            let _ = out::flush();
+            let _ = writeln!(std::io::stderr(), "graspq: {e}");
             ExitCode::from(2)
         }
     }

@@ -1,5 +1,6 @@
 //! `graspq mesh sample|score|search`: contacts on a mesh (OBJ or STL), scoring grasps given in
-//! JSON, and grasp search on the surface. Progress bars (indicatif) go to stderr.
+//! JSON, and grasp search on the surface. Progress bars go to stderr ([`crate::out`]);
+//! `sample` streams its samples, so it takes any `--n`.
 //!
 //! `graspq mesh score FILE CONTACTS.json` reads
 //!
@@ -10,10 +11,10 @@
 //!
 //! or, for many grasps of the same object, `"grasps": [[{...}, ...], ...]` instead of
 //! `"contacts"`. Normals are unit inward normals; `contact` is `fpc`, `pcwf`, `sfcl` or `sfce`.
+use crate::out::Progress;
 use graspq_core::grasp_search as gs;
 use graspq_core::mesh::Mesh;
 use graspq_core::wrench::{self as w, ContactModel, SpatialContact};
-use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 use serde::Deserialize;
@@ -130,15 +131,14 @@ fn model(kind: &str, mu: f64, mu_s: f64) -> Result<ContactModel, String> {
         .spatial_model(mu, mu_s))
 }
 
-fn bar(len: usize, what: &str) -> ProgressBar {
-    let pb = ProgressBar::new(len as u64);
-    pb.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    pb.set_message(what.to_string());
-    pb
+/// An error of grasp `g` of the JSON input, named as the file names it: `contacts[i]` for a
+/// single grasp, `grasps[g][i]` for many.
+fn grasp_error(single: bool, g: usize, e: graspq_core::GraspqError) -> String {
+    if single {
+        e.to_string()
+    } else {
+        e.in_grasp(g).to_string()
+    }
 }
 
 fn score_json(s: &gs::GraspScore) -> Value {
@@ -162,25 +162,44 @@ pub fn run(args: Args) -> Result<(), String> {
             json,
         } => {
             let mesh = Mesh::load(&file).map_err(|e| e.to_string())?;
-            let s = mesh.sample_contacts(n, seed);
+            // Streamed: any count, nothing held in memory, and `| head` stops it early.
+            let pb = Progress::new(n as u64, "sampling");
+            let samples = mesh.sample_iter(seed).take(n);
             if json {
-                let v: Vec<Value> = s
-                    .iter()
-                    .map(|p| json!({"point": [p.point.x, p.point.y, p.point.z], "normal": [p.normal.x, p.normal.y, p.normal.z]}))
-                    .collect();
-                println!("{}", json!({ "contacts": v }));
-            } else {
-                println!(
-                    "{:>12} {:>12} {:>12}   {:>9} {:>9} {:>9}",
-                    "x", "y", "z", "nx", "ny", "nz"
-                );
-                for p in &s {
-                    println!(
-                        "{:>12.6} {:>12.6} {:>12.6}   {:>9.6} {:>9.6} {:>9.6}",
-                        p.point.x, p.point.y, p.point.z, p.normal.x, p.normal.y, p.normal.z
+                outln!("{{\"contacts\": [");
+                for (k, p) in samples.enumerate() {
+                    let sep = if k + 1 < n { "," } else { "" };
+                    outln!(
+                        "{}{sep}",
+                        json!({"point": [p.point.x, p.point.y, p.point.z], "normal": [p.normal.x, p.normal.y, p.normal.z]})
                     );
+                    pb.inc();
+                }
+                outln!("]}}");
+            } else {
+                outln!(
+                    "{:>12} {:>12} {:>12}   {:>9} {:>9} {:>9}",
+                    "x",
+                    "y",
+                    "z",
+                    "nx",
+                    "ny",
+                    "nz"
+                );
+                for p in samples {
+                    outln!(
+                        "{:>12.6} {:>12.6} {:>12.6}   {:>9.6} {:>9.6} {:>9.6}",
+                        p.point.x,
+                        p.point.y,
+                        p.point.z,
+                        p.normal.x,
+                        p.normal.y,
+                        p.normal.z
+                    );
+                    pb.inc();
                 }
             }
+            pb.finish();
             Ok(())
         }
         MeshCommand::Score {
@@ -194,6 +213,7 @@ pub fn run(args: Args) -> Result<(), String> {
             let input: ScoreIn =
                 serde_json::from_str(&text).map_err(|e| format!("{}: {e}", contacts.display()))?;
             let m = model(&input.contact, input.mu, input.mu_s)?;
+            let single = input.contacts.is_some();
             let grasps: Vec<Vec<ContactIn>> = match (input.contacts, input.grasps) {
                 (Some(c), None) => vec![c],
                 (None, Some(g)) => g,
@@ -201,8 +221,10 @@ pub fn run(args: Args) -> Result<(), String> {
             };
             let grasps: Vec<Vec<SpatialContact>> = grasps
                 .iter()
-                .map(|g| {
-                    g.iter()
+                .enumerate()
+                .map(|(g, contacts)| {
+                    contacts
+                        .iter()
                         .enumerate()
                         .map(|(i, c)| {
                             SpatialContact::new_indexed(
@@ -214,35 +236,35 @@ pub fn run(args: Args) -> Result<(), String> {
                             )
                         })
                         .collect::<graspq_core::Result<Vec<_>>>()
+                        .map_err(|e| grasp_error(single, g, e))
                 })
-                .collect::<graspq_core::Result<Vec<_>>>()
-                .map_err(|e| e.to_string())?;
+                .collect::<Result<Vec<_>, String>>()?;
             let geo = gs::ObjectGeometry::of_mesh(&mesh);
             let opts = gs::ScoreOptions {
                 springs: Some((input.kn, input.kt)),
                 ..Default::default()
             };
-            let pb = bar(grasps.len(), "scoring");
-            if grasps.len() < 100 {
-                pb.finish_and_clear();
-            }
-            let scores: Vec<gs::GraspScore> = grasps
-                .par_iter()
-                .map(|g| {
-                    let s = gs::score(&geo, g, &opts);
-                    pb.inc(1);
-                    s
-                })
-                .collect::<graspq_core::Result<Vec<_>>>()
-                .map_err(|e| e.to_string())?;
-            pb.finish_and_clear();
+            let pb = Progress::new(grasps.len() as u64, "scoring");
+            let scores = gs::score_batch_checked(&geo, &grasps, &opts, &pb.control());
+            pb.finish();
+            let scores = scores.map_err(|e| match e {
+                graspq_core::GraspqError::InGrasp { grasp, source } => {
+                    grasp_error(single, grasp, *source)
+                }
+                e => e.to_string(),
+            })?;
             if json {
                 let v: Vec<Value> = scores.iter().map(score_json).collect();
-                println!("{}", json!({ "scores": v }));
+                outln!("{}", json!({ "scores": v }));
             } else {
-                println!(
+                outln!(
                     "{:>6} {:>12} {:>12} {:>12} {:>12} {:>12}  closure",
-                    "grasp", "d(W1)", "d(WM)", "W1 GraspIt", "WM GraspIt", "Q"
+                    "grasp",
+                    "d(W1)",
+                    "d(WM)",
+                    "W1 GraspIt",
+                    "WM GraspIt",
+                    "Q"
                 );
                 for (i, s) in scores.iter().enumerate() {
                     let (a, b) = s
@@ -250,7 +272,7 @@ pub fn run(args: Args) -> Result<(), String> {
                         .map_or((f64::NAN, f64::NAN), |p| (p.w1.d, p.wm.d));
                     let (c, d) = s.graspit.map_or((f64::NAN, f64::NAN), |p| (p.w1.d, p.wm.d));
                     let fc = s.invariant.is_some_and(|p| p.w1.force_closure);
-                    println!(
+                    outln!(
                         "{i:>6} {a:>12.6} {b:>12.6} {c:>12.6} {d:>12.6} {:>12.6}  {}",
                         s.q(),
                         if fc { "yes" } else { "no" }
@@ -284,8 +306,6 @@ pub fn run(args: Args) -> Result<(), String> {
                     frame: w::TorqueFrame::Invariant,
                 },
             };
-            let models = vec![m; contacts];
-            let pb = bar(starts, "search");
             let opts = gs::SearchOptions {
                 criterion: crit,
                 starts: 1,
@@ -293,21 +313,35 @@ pub fn run(args: Args) -> Result<(), String> {
                 max_iter,
                 ..Default::default()
             };
+            // This command runs the starts itself (each from area samples): check the counts
+            // the core would check for `starts` starts.
+            gs::SearchOptions {
+                starts,
+                ..opts.clone()
+            }
+            .validate()
+            .map_err(|e| format!("--{}", e.to_string().replace('_', "-")))?;
+            graspq_core::limits::check_contacts(contacts).map_err(|e| format!("--{e}"))?;
+            let models = vec![m; contacts];
+            let pb = Progress::new(starts as u64, "search");
+            let control = pb.control();
+            control.begin(starts as u64);
             let trials: Vec<gs::SearchResult> = (0..starts as u64)
                 .into_par_iter()
                 .map(|s| {
+                    control.check()?;
                     let init: Vec<Point3<f64>> = mesh
-                        .sample_contacts(contacts, seed.wrapping_add(s))
-                        .iter()
+                        .sample_iter(seed.wrapping_add(s))
+                        .take(contacts)
                         .map(|p| p.point)
                         .collect();
                     let r = gs::optimize_on_mesh(&mesh, &models, &init, &opts);
-                    pb.inc(1);
+                    control.step()?;
                     r
                 })
                 .collect::<graspq_core::Result<Vec<_>>>()
                 .map_err(|e| e.to_string())?;
-            pb.finish_and_clear();
+            pb.finish();
             let best = trials
                 .iter()
                 .min_by(|a, b| a.best_trial().value.total_cmp(&b.best_trial().value))
@@ -324,16 +358,21 @@ pub fn run(args: Args) -> Result<(), String> {
                     .iter()
                     .map(|t| json!({"start_value": t.best_trial().start_value, "value": t.best_trial().value, "evaluations": t.best_trial().evaluations}))
                     .collect();
-                println!(
+                outln!(
                     "{}",
                     json!({"criterion": criterion, "value": value, "contacts": pts, "history": hist})
                 );
             } else {
-                println!("best {name} = {value:.6} over {starts} starts ({criterion})");
+                outln!("best {name} = {value:.6} over {starts} starts ({criterion})");
                 for f in &best.frames {
-                    println!(
+                    outln!(
                         "  point ({:>10.4}, {:>10.4}, {:>10.4})  normal ({:>7.4}, {:>7.4}, {:>7.4})",
-                        f.r.x, f.r.y, f.r.z, f.n.x, f.n.y, f.n.z
+                        f.r.x,
+                        f.r.y,
+                        f.r.z,
+                        f.n.x,
+                        f.n.y,
+                        f.n.z
                     );
                 }
             }

@@ -313,12 +313,13 @@ pub fn run(args: Args) -> Result<(), String> {
         .map_err(|e| format!("cannot read {}: {e}", args.file.display()))?;
     let report = evaluate(&text)?;
     if args.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
         );
     } else {
-        print!("{}", table(&report));
+        let t = table(&report);
+        outln!("{}", t.strip_suffix('\n').unwrap_or(&t));
     }
     Ok(())
 }

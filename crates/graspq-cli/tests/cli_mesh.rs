@@ -78,7 +78,10 @@ fn score_reads_contacts_json_and_prints_both_measures() {
     let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
     assert!(err.contains("normals[0]"), "{err}");
     let err = fails(graspq().args(["mesh", "sample", "/nonexistent/x.obj"]));
-    assert!(err.contains("cannot read mesh"), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        "graspq: cannot read /nonexistent/x.obj: No such file or directory"
+    );
 }
 
 #[test]

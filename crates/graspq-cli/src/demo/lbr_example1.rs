@@ -77,40 +77,41 @@ pub fn run(out: &Path) -> Result<(), String> {
     let lam_switch = switch_lambda()?;
     let (k0, k1) = (family_k(0.0)?, family_k(1.0)?);
 
-    println!();
-    println!("LBR Example 1 — regular pentagon (edge a), three frictional fingers, k_n = k_t = k");
-    println!("{:<52} {:>12} {:>12}", "quantity", "paper", "computed");
-    let row = |name: &str, paper: &str, computed: String| {
-        println!("{name:<52} {paper:>12} {computed:>12}");
+    outln!();
+    outln!("LBR Example 1 — regular pentagon (edge a), three frictional fingers, k_n = k_t = k");
+    outln!("{:<52} {:>12} {:>12}", "quantity", "paper", "computed");
+    let row = |name: &str, paper: &str, computed: String| -> Result<(), String> {
+        outln!("{name:<52} {paper:>12} {computed:>12}");
+        Ok(())
     };
     row(
         "Q at λ = 1 (fingers at mid-CD, B, E)",
         "2.34k",
         format!("{:.4}k", q1.q),
-    );
+    )?;
     row(
         "Q, Mirtich–Canny fingers at A, C, D",
         "1.98k",
         format!("{:.4}k", q_acd.q),
-    );
-    row("Q(λ = 1) over Q(A, C, D)", "+18 %", format!("+{gain:.2} %"));
+    )?;
+    row("Q(λ = 1) over Q(A, C, D)", "+18 %", format!("+{gain:.2} %"))?;
     row(
         "farthest vertex switches C/D → A at λ",
         "≈ 0.86",
         format!("{lam_switch:.4}"),
-    );
-    row("K13 / a at λ = 0", "−1.01", format!("{:.4}", k0[(0, 2)]));
+    )?;
+    row("K13 / a at λ = 0", "−1.01", format!("{:.4}", k0[(0, 2)]))?;
     row(
         "K13 / a, slope in λ",
         "1.18",
         format!("{:.4}", k1[(0, 2)] - k0[(0, 2)]),
-    );
-    row("K33 / a² at λ = 0", "1.92", format!("{:.4}", k0[(2, 2)]));
+    )?;
+    row("K33 / a² at λ = 0", "1.92", format!("{:.4}", k0[(2, 2)]))?;
     row(
         "limiting term at λ = 1",
         "μ_eq",
         q1.limiting.as_str().to_string(),
-    );
+    )?;
 
     let mut curve = Vec::new();
     for i in 0..=200 {
@@ -139,6 +140,6 @@ pub fn run(out: &Path) -> Result<(), String> {
     };
     let path = out.join("lbr_example1_q_lambda.svg");
     plot.write(&path)?;
-    println!("wrote {}", path.display());
+    outln!("wrote {}", path.display());
     Ok(())
 }

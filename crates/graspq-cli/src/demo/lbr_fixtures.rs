@@ -34,11 +34,12 @@ fn solve(p: &Polygon, fingers: fx::FingerCount, k: f64) -> Result<Fixture, Strin
     fx::optimal_fixture(p, &o).map_err(|e| e.to_string())
 }
 
-fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) {
-    println!(
+fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Result<(), String> {
+    outln!(
         "  {example:<10} {what:<44} {paper:>18} {computed:>18}  {}",
         if ok { "ok" } else { "DIFFERS" }
     );
+    Ok(())
 }
 
 fn picture(out: &Path, name: &str, f: &Fixture, title: &str) -> Result<(), String> {
@@ -57,11 +58,14 @@ fn combo<'a>(f: &'a Fixture, edges: &[usize]) -> Option<&'a fx::FixtureGrasp> {
 /// Prints the rows and writes `lbr_example{2..6}*.svg` into `out`.
 pub fn run(out: &Path) -> Result<(), String> {
     let s3 = 3f64.sqrt();
-    println!();
-    println!("LBR section V — optimal frictionless fixtures of polygons (b = 1, k = 1, f_T = 1)");
-    println!(
+    outln!();
+    outln!("LBR section V — optimal frictionless fixtures of polygons (b = 1, k = 1, f_T = 1)");
+    outln!(
         "  {:<10} {:<44} {:>18} {:>18}",
-        "example", "quantity", "paper", "computed"
+        "example",
+        "quantity",
+        "paper",
+        "computed"
     );
 
     // Example 2 (k = 10 so that σ = 15 ≫ μ_eq and eq. 11 holds).
@@ -78,35 +82,35 @@ pub fn run(out: &Path) -> Result<(), String> {
             b.circumradius * b.zeta
         ),
         (a.circumradius * a.zeta - s3 / 4.0).abs() < 1e-9,
-    );
+    )?;
     row(
         "Ex. 2",
         "Q, alternate edges (0,4,6)  (f_T/b)",
         "√3/2 = 0.8660",
         format!("{:.4}", a.q),
         (a.q - s3 / 2.0).abs() < 1e-6,
-    );
+    )?;
     row(
         "Ex. 2",
         "ρ_max², triplet (1,5,9)  (b²)",
         "19/12 = 1.5833",
         format!("{:.4}", b.rho_max.powi(2)),
         (b.rho_max.powi(2) - 19.0 / 12.0).abs() < 1e-6,
-    );
+    )?;
     row(
         "Ex. 2",
         "Q, triplet (1,5,9)  (f_T/b)",
         "6√3/19 = 0.5470",
         format!("{:.4}", b.q),
         (b.q - 6.0 * s3 / 19.0).abs() < 1e-6,
-    );
+    )?;
     row(
         "Ex. 2",
         "distance of its p from the centre (b)",
         "√3/6 = 0.2887",
         format!("{:.4}", b.center.coords.norm()),
         (b.center.coords.norm() - s3 / 6.0).abs() < 1e-6,
-    );
+    )?;
     picture(out, "lbr_example2.svg", &f, "LBR Example 2 (Fig. 5)")?;
 
     // Example 3: triangles.
@@ -121,7 +125,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         "p0 ∈ S ⇒ p = p0",
         format!("|p − p0| = {:.0e}", (g.center - p0).norm()),
         (g.center - p0).norm() < 1e-6,
-    );
+    )?;
     picture(
         out,
         "lbr_example3a.svg",
@@ -138,7 +142,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         "rule",
         format!("({:.4}, {:.4})", g.center.x, g.center.y),
         (g.center - Point2::new(0.5, -0.3)).norm() < 1e-6,
-    );
+    )?;
     picture(
         out,
         "lbr_example3b.svg",
@@ -164,8 +168,8 @@ pub fn run(out: &Path) -> Result<(), String> {
             g.rho_max, g.center.x, g.center.y
         ),
         g.rho_max < rho_rule - 1e-3,
-    );
-    println!(
+    )?;
+    outln!(
         "  {:<10} (the rule is not optimal here: the convex solve beats it — see DESIGN.md)",
         ""
     );
@@ -189,7 +193,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     ] {
         let computed = format!("{value:.3}");
         let ok = computed == paper;
-        row("Ex. 4", what, paper, computed, ok);
+        row("Ex. 4", what, paper, computed, ok)?;
     }
     row(
         "Ex. 4",
@@ -197,14 +201,14 @@ pub fn run(out: &Path) -> Result<(), String> {
         "(0.5, 0.125)",
         format!("({:.3}, {:.3})", g.center.x, g.center.y),
         (g.center - Point2::new(0.5, 0.125)).norm() < 1e-6,
-    );
+    )?;
     row(
         "Ex. 4",
         "certified relative gap",
         "-",
         format!("{:.1e}", f.gap),
         f.gap <= 1e-6,
-    );
+    )?;
     picture(out, "lbr_example4.svg", &f, "LBR Example 4 (Fig. 7)")?;
 
     // Example 5: rectangle 2a × 2b (a = 2, b = 1).
@@ -222,14 +226,14 @@ pub fn run(out: &Path) -> Result<(), String> {
         "2",
         format!("{:.4}", g.q),
         (g.q - 2.0).abs() < 1e-9,
-    );
+    )?;
     row(
         "Ex. 5",
         "fingers at the edges' ends",
         "yes",
         if at_ends { "yes".into() } else { "no".into() },
         at_ends,
-    );
+    )?;
     picture(out, "lbr_example5.svg", &f, "LBR Example 5 (Fig. 8a)")?;
 
     // Example 6: equilateral triangle.
@@ -252,14 +256,14 @@ pub fn run(out: &Path) -> Result<(), String> {
         "yes",
         format!("miss {off:.0e}"),
         off < 1e-6,
-    );
+    )?;
     row(
         "Ex. 6",
         "base fingers at opposite ends",
         "yes",
         if ends { "yes".into() } else { "no".into() },
         ends,
-    );
+    )?;
     picture(out, "lbr_example6.svg", &f, "LBR Example 6 (Fig. 8b)")?;
     Ok(())
 }

@@ -22,7 +22,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), String> {
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
-    println!("graspq demo — pictures go to {}/", args.out.display());
+    outln!("graspq demo — pictures go to {}/", args.out.display());
     let want = |name: &str| args.only.as_deref().is_none_or(|o| name.contains(o));
     if want("lbr_example1") {
         lbr_example1::run(&args.out)?;

@@ -90,32 +90,32 @@ pub fn mean_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 
 /// Prints the paper-vs-computed table and writes the grid as CSV.
 pub fn run(out: &std::path::Path) -> Result<(), String> {
-    println!("\n== ZQ Example 1: cuboid 80x30x30 mm, 4 PCwF (mu = 0.2), 21x21 grid of (s1, s2) ==");
+    outln!("\n== ZQ Example 1: cuboid 80x30x30 mm, 4 PCwF (mu = 0.2), 21x21 grid of (s1, s2) ==");
     let [w1, wm] = grids(Tangents::Axis, w::Cone::Exact); // exact cones: tangents do not matter
     let lin = w::Cone::Linearised { edges: 4 };
     let [l1, lm] = grids(Tangents::Axis, lin);
     let (i1, j1, v1) = argmin(&w1);
     let (im, jm, vm) = argmin(&wm);
-    println!("{:<46} {:>16} {:>22}", "quantity", "paper", "computed");
-    println!(
+    outln!("{:<46} {:>16} {:>22}", "quantity", "paper", "computed");
+    outln!(
         "{:<46} {:>16} {:>22}",
         "argmin d(0,W_c^1) (s1, s2) mm",
         "(40, 40)",
         format!("({}, {})", 2 * i1, 2 * j1)
     );
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "argmin d(0,W_c^M) (s1, s2) mm",
         "(40, 40)",
         format!("({}, {})", 2 * im, 2 * jm)
     );
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "min d(0,W_c^1), min d(0,W_c^M) N·mm",
         "(plot only)",
         format!("{v1:.4}, {vm:.4}")
     );
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "|d(0,W_c^1)| < |d(0,W_c^M)| everywhere",
         "yes",
@@ -131,26 +131,26 @@ pub fn run(out: &std::path::Path) -> Result<(), String> {
         }
     );
     let (dl1, dlm) = (mean_difference(&w1, &l1), mean_difference(&wm, &lm));
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "mean |exact - 4-sided|, W_c^1 (tangent ∥ x)",
         "0.25 N·mm",
         format!("{dl1:.3} N·mm")
     );
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "mean |exact - 4-sided|, W_c^M (tangent ∥ x)",
         "1.01 N·mm",
         format!("{dlm:.3} N·mm")
     );
     let [d1, dm] = grids(Tangents::Diagonal, lin);
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "mean |exact - 4-sided|, W_c^1 (tangent 45°)",
         "0.25 N·mm",
         format!("{:.3} N·mm", mean_difference(&w1, &d1))
     );
-    println!(
+    outln!(
         "{:<46} {:>16} {:>22}",
         "mean |exact - 4-sided|, W_c^M (tangent 45°)",
         "1.01 N·mm",
@@ -172,6 +172,6 @@ pub fn run(out: &std::path::Path) -> Result<(), String> {
         }
     }
     std::fs::write(&path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    println!("grid written to {}", path.display());
+    outln!("grid written to {}", path.display());
     Ok(())
 }

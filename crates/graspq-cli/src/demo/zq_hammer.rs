@@ -19,9 +19,9 @@ fn box_centre(h: &[ParamContact]) -> Vec<f64> {
         .collect()
 }
 
-fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) {
+fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String> {
     let b = r.best_trial();
-    println!(
+    outln!(
         "  {name:<10} {paper:>9.4} {:>10.4}   α4={:.1} β4={:.3} α5={:.1} β5={:.3}   {} trials, {:.3} s/trial",
         b.value,
         b.params[6],
@@ -31,12 +31,13 @@ fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) {
         r.history.len(),
         secs / r.history.len() as f64,
     );
+    Ok(())
 }
 
 /// Runs the hammer search and prints paper vs computed.
 pub fn run(_out: &Path) -> Result<(), String> {
-    println!("\nZQ Example 2 — hammer grasp search (certified d, minimised over C4, C5)");
-    println!("  {:<10} {:>9} {:>10}", "criterion", "paper", "graspq");
+    outln!("\nZQ Example 2 — hammer grasp search (certified d, minimised over C4, C5)");
+    outln!("  {:<10} {:>9} {:>10}", "criterion", "paper", "graspq");
     let h = hammer();
     let x0 = box_centre(&h);
     let w1 = SearchOptions {
@@ -53,7 +54,7 @@ pub fn run(_out: &Path) -> Result<(), String> {
         ZQ_HAMMER_PAPER_W1,
         &r1,
         t.elapsed().as_secs_f64(),
-    );
+    )?;
     // W_c^M from the W_c^1 optimum (the paper found the same grasp optimal for both) and 15
     // screened random starts of its own
     let wm = SearchOptions {
@@ -67,8 +68,8 @@ pub fn run(_out: &Path) -> Result<(), String> {
         ZQ_HAMMER_PAPER_WM,
         &rm,
         t.elapsed().as_secs_f64(),
-    );
-    println!(
+    )?;
+    outln!(
         "  The paper's values are lower because its inner maximisation over u (fmincon from the 7\n  \
          simplex vertices) can stop at a local maximum, which under-estimates d; graspq's d is\n  \
          certified (GJK/EPA bounds). A 9⁴ grid of certified values gives −1.1841 / −2.3389 at\n  \
