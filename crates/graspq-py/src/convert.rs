@@ -180,3 +180,125 @@ pub fn matrix_of<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
         .collect();
     matrix(py, r, c, data)
 }
+
+/// A Python integer argument, kept as given until it is checked under its name ([`Int::count`],
+/// [`Int::seed`]): pyo3's own `usize`/`u64` extraction would raise a bare `OverflowError` that
+/// names neither the argument nor the value for `-1` or `10**30`.
+#[derive(Debug, Clone, Copy)]
+pub enum Int {
+    /// A value that fits in an `i128`.
+    Value(i128),
+    /// An integer beyond `i128`, with its sign and value as a float (for messages).
+    Huge(f64),
+    /// Not an integer (a float, a string, ...): the type's name is kept for the message.
+    NotInt(&'static str),
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Int {
+    type Error = PyErr;
+
+    fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        use pyo3::types::{PyFloat, PyInt};
+        if let Ok(v) = obj.extract::<i64>() {
+            return Ok(Int::Value(v as i128));
+        }
+        if let Ok(v) = obj.extract::<u64>() {
+            return Ok(Int::Value(v as i128));
+        }
+        if obj.is_instance_of::<PyInt>() {
+            let f = obj.extract::<f64>().unwrap_or(f64::INFINITY);
+            let negative = obj.lt(0).unwrap_or(false);
+            return Ok(Int::Huge(if negative { -f.abs() } else { f.abs() }));
+        }
+        Ok(Int::NotInt(if obj.is_instance_of::<PyFloat>() {
+            "float"
+        } else {
+            "not an integer"
+        }))
+    }
+}
+
+impl From<i64> for Int {
+    fn from(v: i64) -> Self {
+        Int::Value(v as i128)
+    }
+}
+
+impl Int {
+    fn value(self, item: &str) -> PyResult<i128> {
+        match self {
+            Int::Value(v) => Ok(v),
+            Int::Huge(f) if f < 0.0 => Err(error(GraspqError::OutOfRange {
+                item: item.into(),
+                index: 0,
+                requirement: ">= 0".into(),
+                value: f,
+            })),
+            Int::Huge(f) => Err(error(GraspqError::OutOfRange {
+                item: item.into(),
+                index: 0,
+                requirement: "< 2**64".into(),
+                value: f,
+            })),
+            Int::NotInt(t) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "{item} must be an integer (got {t})"
+            ))),
+        }
+    }
+
+    /// A count (`>= 0`; the core checks its limit and names it).
+    pub fn count(self, item: &str) -> PyResult<usize> {
+        let v = self.value(item)?;
+        if v < 0 {
+            return Err(error(GraspqError::OutOfRange {
+                item: item.into(),
+                index: 0,
+                requirement: ">= 0".into(),
+                value: v as f64,
+            }));
+        }
+        usize::try_from(v).map_err(|_| {
+            error(GraspqError::OutOfRange {
+                item: item.into(),
+                index: 0,
+                requirement: "< 2**64".into(),
+                value: v as f64,
+            })
+        })
+    }
+
+    /// A seed: any integer in `0 .. 2**64`.
+    pub fn seed(self, item: &str) -> PyResult<u64> {
+        let v = self.count(item)?;
+        Ok(v as u64)
+    }
+}
+
+/// An optional count argument.
+pub fn opt_count(v: Option<Int>, item: &str) -> PyResult<Option<usize>> {
+    v.map(|v| v.count(item)).transpose()
+}
+
+/// Integer indices (e.g. mesh faces) from any array-like: every entry must be a whole number
+/// (`1.5` is an error naming its flat index, never truncated), `>= 0` and finite.
+pub fn indices(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<Dense> {
+    let a = dense(obj)?;
+    for (i, &x) in a.data.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(error(GraspqError::NonFinite {
+                item: item.into(),
+                index: i,
+                value: x,
+            }));
+        }
+        if x.fract() != 0.0 || x < 0.0 || x > i64::MAX as f64 {
+            return Err(error(GraspqError::OutOfRange {
+                item: item.into(),
+                index: i,
+                requirement: "a whole number >= 0 (a vertex index)".into(),
+                value: x,
+            }));
+        }
+    }
+    Ok(a)
+}

@@ -1,9 +1,14 @@
 //! Core errors as Python exceptions: `GraspqError(ValueError)` and one subclass per
-//! [`graspq_core::GraspqError::kind`], each carrying the core's message verbatim. Every core
-//! error reaches Python through [`py`] (results) or [`error`] (an error the bindings raise).
+//! [`graspq_core::GraspqError::kind`], each carrying the core's message verbatim, except two
+//! kinds that Python has its own classes for: `Io` is an `OSError` built from the error number,
+//! message and path (so `FileNotFoundError`, `PermissionError`, ... with `.filename`), and
+//! `Interrupted` is `KeyboardInterrupt`. Every core error reaches Python through [`py`]
+//! (results) or [`error`] (an error the bindings raise). `graspq.ERROR_CLASSES` maps every kind
+//! to its class.
 use graspq_core::GraspqError as CoreError;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 pyo3::create_exception!(
     graspq,
@@ -12,11 +17,32 @@ pyo3::create_exception!(
     "Base class of every graspq input error (a ValueError)."
 );
 
+/// The Python exception of a kind that Python has its own class for.
+fn builtin(e: &CoreError) -> Option<PyErr> {
+    match e {
+        CoreError::Io {
+            path,
+            errno: Some(n),
+            message,
+            ..
+        } => Some(PyOSError::new_err((*n, message.clone(), path.clone()))),
+        CoreError::Io { .. } => Some(PyOSError::new_err(e.to_string())),
+        CoreError::Interrupted => Some(PyKeyboardInterrupt::new_err(e.to_string())),
+        CoreError::InGrasp { source, .. } if source.kind() == "Interrupted" => {
+            Some(PyKeyboardInterrupt::new_err(source.to_string()))
+        }
+        _ => None,
+    }
+}
+
 macro_rules! kinds {
     ($($kind:ident => $class:ident),* $(,)?) => {
         $( pyo3::create_exception!(graspq, $class, GraspqError, concat!("graspq input error of kind ", stringify!($kind), ".")); )*
 
         fn to_pyerr(e: &CoreError) -> PyErr {
+            if let Some(b) = builtin(e) {
+                return b;
+            }
             let msg = e.to_string();
             match e.kind() {
                 $( stringify!($kind) => $class::new_err(msg), )*
@@ -24,16 +50,21 @@ macro_rules! kinds {
             }
         }
 
-        /// Adds the base class and every subclass to the module.
+        /// Adds the base class, every subclass and `ERROR_CLASSES` (kind → class) to the module.
         pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
             let py = m.py();
             m.add("GraspqError", py.get_type::<GraspqError>())?;
             $( m.add(stringify!($class), py.get_type::<$class>())?; )*
+            let classes = PyDict::new(py);
+            $( classes.set_item(stringify!($kind), py.get_type::<$class>())?; )*
+            classes.set_item("Io", py.get_type::<PyOSError>())?;
+            classes.set_item("Interrupted", py.get_type::<PyKeyboardInterrupt>())?;
+            m.add("ERROR_CLASSES", classes)?;
             Ok(())
         }
 
         #[cfg(test)]
-        const CLASSES: &[&str] = &[$(stringify!($kind)),*];
+        const CLASSES: &[&str] = &[$(stringify!($kind)),*, "Io", "Interrupted"];
     };
 }
 
@@ -47,6 +78,9 @@ kinds! {
     NotUnit => NotUnitError,
     Degenerate => DegenerateError,
     NotOrthogonal => NotOrthogonalError,
+    UnknownName => UnknownNameError,
+    Parse => ParseError,
+    ResourceLimit => ResourceLimitError,
 }
 
 /// The Python exception of a core error (for input errors the bindings detect themselves).
@@ -66,5 +100,6 @@ mod tests {
         for k in graspq_core::GraspqError::KINDS {
             assert!(super::CLASSES.contains(k), "no Python class for kind {k}");
         }
+        assert_eq!(super::CLASSES.len(), graspq_core::GraspqError::KINDS.len());
     }
 }

@@ -1,7 +1,8 @@
 //! Bindings of `graspq_core::fixture` (LBR V): `optimal_fixture` and its result object. The
-//! search runs with the GIL released, on all cores.
-use crate::convert::{dense, points_of, rows, shape_error, stack, vec1};
+//! search runs with the GIL released, on all cores, and Ctrl-C interrupts it.
+use crate::convert::{Int, dense, points_of, rows, shape_error, stack, vec1};
 use crate::errors::py;
+use crate::run::interruptible;
 use graspq_core::fixture::{self as fx, Fixture, FixtureFinger};
 use graspq_core::geometry::Polygon;
 use nalgebra::{Point2, Vector2};
@@ -220,18 +221,21 @@ impl<'a, 'py> FromPyObject<'a, 'py> for EdgeStiffness {
 /// either orientation, `fingers` 3 or 4, `k` a scalar or one per edge, `f_total` the total
 /// preload, `finger_radius` the disc fingers' radius.
 #[pyfunction]
-#[pyo3(signature = (vertices, fingers=3, k=EdgeStiffness(vec![1.0]), f_total=1.0, finger_radius=0.0))]
+#[pyo3(signature = (vertices, fingers=Int::from(3), k=EdgeStiffness(vec![1.0]), f_total=1.0, finger_radius=0.0))]
+#[pyo3(text_signature = "(vertices, fingers=3, k=..., f_total=1.0, finger_radius=0.0)")]
 fn optimal_fixture(
     py_: Python<'_>,
     vertices: &Bound<'_, PyAny>,
-    fingers: usize,
+    fingers: Int,
     k: EdgeStiffness,
     f_total: f64,
     finger_radius: f64,
 ) -> PyResult<PyFixture> {
-    let (_, _, v) = rows(vertices, "vertices", &[2])?;
+    let (n, _, v) = rows(vertices, "vertices", &[2])?;
+    let count = py(fx::FingerCount::from_count(fingers.count("fingers")?))?;
+    // Before the polygon's O(n²) simplicity check.
+    py(graspq_core::limits::check_fixture("vertices", count.get(), n))?;
     let polygon = py(Polygon::new(&points_of::<2>(&v)))?;
-    let count = py(fx::FingerCount::from_count(fingers))?;
     let stiffness = k.0;
     let options = fx::FixtureOptions {
         stiffness,
@@ -239,7 +243,13 @@ fn optimal_fixture(
         finger_radius,
         ..fx::FixtureOptions::new(count)
     };
-    let inner = py(py_.detach(|| fx::optimal_fixture(&polygon, &options)))?;
+    let inner = py(interruptible(py_, |c| {
+        let options = fx::FixtureOptions {
+            control: c.clone(),
+            ..options
+        };
+        fx::optimal_fixture(&polygon, &options)
+    })?)?;
     Ok(PyFixture { inner })
 }
 

@@ -8,6 +8,7 @@ mod convert;
 mod errors;
 mod fixture;
 mod mesh;
+mod run;
 mod stiffness;
 mod wrench;
 

@@ -2,15 +2,17 @@
 //! trimesh-style arrays), analytic primitives with contact frames, scoring on objects (single
 //! and GIL-free batch) and grasp search.
 use crate::convert::{
-    array, dense, fixed, flat, matrix, points_of, rows, shape_error, stack, vec1, vector,
+    Int, array, dense, fixed, flat, indices, matrix, points_of, rows, shape_error, stack, vec1,
+    vector,
 };
+use crate::run::interruptible;
 use crate::errors::{error, py};
 use graspq_core::GraspqError;
 use graspq_core::grasp_search as gs;
 use graspq_core::mesh::{self as gm, Surface};
 use graspq_core::wrench as w;
 use nalgebra::{Point3, Vector3};
-use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike2};
+use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::str::FromStr;
@@ -58,18 +60,11 @@ impl PyMesh {
         faces: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
         let (_, _, v) = rows(vertices, "vertices", &[3])?;
-        let f: PyArrayLike2<'_, i64, AllowTypeChange> = faces.extract().map_err(|_| {
-            shape_error(
-                "faces",
-                "(m, 3) integers",
-                &dense(faces).map(|d| d.shape).unwrap_or_default(),
-            )
-        })?;
-        let fa = f.as_array();
-        if fa.shape()[1] != 3 {
-            return Err(shape_error("faces", "(m, 3)", fa.shape()));
+        let f = indices(faces, "faces")?;
+        if f.shape.len() != 2 || f.shape[1] != 3 {
+            return Err(shape_error("faces", "(m, 3) integers", &f.shape));
         }
-        let fi: Vec<i64> = fa.iter().copied().collect();
+        let fi: Vec<i64> = f.data.iter().map(|&x| x as i64).collect();
         let inner = py(py_.detach(|| gm::Mesh::from_flat(&v, &fi)))?;
         Ok(PyMesh { inner })
     }
@@ -137,23 +132,29 @@ impl PyMesh {
         )
     }
 
-    /// `n` area-weighted surface samples: `(points (n, 3), inward normals (n, 3))`.
-    #[pyo3(signature = (n, seed=0))]
-    fn sample_contacts<'py>(&self, py_: Python<'py>, n: usize, seed: u64) -> Pair2<'py> {
-        let s = py_.detach(|| self.inner.sample_contacts(n, seed));
-        surface_arrays(py_, &s)
+    /// `n` area-weighted surface samples: `(points (n, 3), inward normals (n, 3))`; `n` at
+    /// most 10 000 000 (`ResourceLimitError` beyond).
+    #[pyo3(signature = (n, seed=Int::from(0)))]
+    #[pyo3(text_signature = "($self, n, seed=0)")]
+    fn sample_contacts<'py>(&self, py_: Python<'py>, n: Int, seed: Int) -> PyResult<Pair2<'py>> {
+        let (n, seed) = (n.count("n")?, seed.seed("seed")?);
+        let s = py(interruptible(py_, |_| self.inner.sample_contacts(n, seed))?)?;
+        Ok(surface_arrays(py_, &s))
     }
 
-    /// Up to `n` antipodal pairs within friction `mu`: `(points (k, 2, 3), normals (k, 2, 3))`.
-    #[pyo3(signature = (n, mu, seed=0))]
+    /// Up to `n` antipodal pairs within friction `mu`: `(points (k, 2, 3), normals (k, 2, 3))`;
+    /// `n` at most 100 000.
+    #[pyo3(signature = (n, mu, seed=Int::from(0)))]
+    #[pyo3(text_signature = "($self, n, mu, seed=0)")]
     fn sample_antipodal<'py>(
         &self,
         py_: Python<'py>,
-        n: usize,
+        n: Int,
         mu: f64,
-        seed: u64,
+        seed: Int,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        let pairs = py(py_.detach(|| self.inner.sample_antipodal(n, mu, seed)))?;
+        let (n, seed) = (n.count("n")?, seed.seed("seed")?);
+        let pairs = py(interruptible(py_, |_| self.inner.sample_antipodal(n, mu, seed))?)?;
         let k = pairs.len();
         let p = flat(
             pairs
@@ -269,11 +270,12 @@ impl PyPrimitive {
         )
     }
 
-    /// A closed triangle mesh of the solid.
-    #[pyo3(signature = (resolution=32))]
-    fn to_mesh(&self, resolution: usize) -> PyResult<PyMesh> {
+    /// A closed triangle mesh of the solid (`resolution` at most 1024).
+    #[pyo3(signature = (resolution=Int::from(32)))]
+    #[pyo3(text_signature = "($self, resolution=32)")]
+    fn to_mesh(&self, resolution: Int) -> PyResult<PyMesh> {
         Ok(PyMesh {
-            inner: py(self.inner.to_mesh(resolution))?,
+            inner: py(self.inner.to_mesh(resolution.count("resolution")?))?,
         })
     }
 }
@@ -493,17 +495,16 @@ fn score_batch<'py>(
     let model = model_of(contact, mu, mu_s)?;
     let opts = score_opts(kn, kt, stiffness, tol)?;
     // Building the B·m contacts is part of the batch work: also without the GIL.
-    let scores = py(py_.detach(|| {
+    let scores = py(interruptible(py_, |c| {
         let grasps = (0..bn)
             .map(|g| {
                 let span = g * m * 3..(g + 1) * m * 3;
                 contacts_from(&a.data[span.clone()], &b.data[span], model)
+                    .map_err(|e| e.in_grasp(g))
             })
             .collect::<graspq_core::Result<Vec<_>>>()?;
-        gs::score_batch(&geo, &grasps, &opts)
-            .into_iter()
-            .collect::<graspq_core::Result<Vec<_>>>()
-    }))?;
+        gs::score_batch_checked(&geo, &grasps, &opts, c)
+    })?)?;
     let col = |f: &dyn Fn(&gs::GraspScore) -> f64| vec1(py_, scores.iter().map(f).collect());
     let d = PyDict::new(py_);
     d.set_item("w1", col(&|s| s.invariant.map_or(f64::NAN, |p| p.w1.d)))?;
@@ -541,7 +542,13 @@ fn criterion_of(
             })?)?,
         }),
         c => Ok(gs::SearchCriterion::Distance {
-            criterion: py(w::Criterion::from_str(c))?,
+            criterion: w::Criterion::from_str(c).map_err(|_| {
+                error(GraspqError::unknown_name(
+                    "criterion",
+                    criterion,
+                    &["w1", "wm", "q"],
+                ))
+            })?,
             frame: w::TorqueFrame::Invariant,
         }),
     }
@@ -562,7 +569,8 @@ fn criterion_of(
 /// `local_look=False` certifies every point a parametric search evaluates (slower; e.g. as a
 /// baseline).
 #[pyfunction]
-#[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=true))]
+#[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=Int::from(8), seed=Int::from(0), mu=0.5, mu_s=0.0, max_iter=Int::from(40), kn=1.0, kt=1.0, local_look=true))]
+#[pyo3(text_signature = "(object, contact_types, initial, bounds=None, criterion=\"w1\", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=True)")]
 #[allow(clippy::too_many_arguments)]
 fn optimize_grasp<'py>(
     py_: Python<'py>,
@@ -571,15 +579,18 @@ fn optimize_grasp<'py>(
     initial: &Bound<'py, PyAny>,
     bounds: Option<&Bound<'py, PyAny>>,
     criterion: &str,
-    starts: usize,
-    seed: u64,
+    starts: Int,
+    seed: Int,
     mu: f64,
     mu_s: f64,
-    max_iter: usize,
+    max_iter: Int,
     kn: f64,
     kt: f64,
     local_look: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let starts = starts.count("starts")?;
+    let seed = seed.seed("seed")?;
+    let max_iter = max_iter.count("max_iter")?;
     let models = contact_types
         .iter()
         .map(|k| model_of(k, mu, mu_s))
@@ -595,7 +606,13 @@ fn optimize_grasp<'py>(
         };
         let pts = points_of::<3>(&p);
         let m = &mesh.get().inner;
-        py(py_.detach(|| gs::optimize_on_mesh(m, &models, &pts, &opts)))?
+        py(interruptible(py_, |c| {
+            let opts = gs::SearchOptions {
+                control: c.clone(),
+                ..opts
+            };
+            gs::optimize_on_mesh(m, &models, &pts, &opts)
+        })?)?
     } else {
         let list = object.cast::<PyList>().map_err(|_| {
             pyo3::exceptions::PyTypeError::new_err(
@@ -668,7 +685,13 @@ fn optimize_grasp<'py>(
             local_look,
             ..Default::default()
         };
-        py(py_.detach(|| gs::optimize_parametric(&contacts, &x0, &opts)))?
+        py(interruptible(py_, |c| {
+            let opts = gs::SearchOptions {
+                control: c.clone(),
+                ..opts
+            };
+            gs::optimize_parametric(&contacts, &x0, &opts)
+        })?)?
     };
     let d = PyDict::new(py_);
     let best = result.best_trial();

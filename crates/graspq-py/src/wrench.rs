@@ -1,8 +1,9 @@
 //! Bindings of `graspq_core::wrench` (ZQ): contacts, grasps, the signed distances
 //! `d(0, W_c^1)`, `d(0, W_c^M)`, the classic grasp-matrix metrics and the GIL-free batch call.
 //! Planar or spatial is decided by the shape of the point (2 or 3 coordinates).
-use crate::convert::{dense, fixed, matrix, matrix_of, shape_error, vec1, vector};
-use crate::errors::{error, py};
+use crate::convert::{Int, dense, fixed, matrix, matrix_of, opt_count, shape_error, vec1, vector};
+use crate::errors::py;
+use crate::run::interruptible;
 use graspq_core::wrench as w;
 use nalgebra::{Vector2, Vector3};
 use numpy::{PyArray1, PyArray2};
@@ -256,22 +257,16 @@ pub struct PyGrasp {
     inner: AnyGrasp,
 }
 
-fn cone(edges: Option<usize>) -> PyResult<w::Cone> {
-    match edges {
+fn cone(edges: Option<Int>) -> PyResult<w::Cone> {
+    match opt_count(edges, "cone_edges")? {
         None => Ok(w::Cone::Exact),
-        Some(n) if n >= 3 => Ok(w::Cone::Linearised { edges: n }),
-        Some(n) => Err(error(graspq_core::GraspqError::OutOfRange {
-            item: "cone_edges".into(),
-            index: 0,
-            requirement: ">= 3".into(),
-            value: n as f64,
-        })),
+        Some(n) => py(w::Cone::linearised(n)),
     }
 }
 
 /// The distance options of `cone_edges` and `tol` (None = the core default), checked by
 /// [`w::DistanceOptions::validate`] so that a bad `tol` raises `OutOfRangeError` naming it.
-fn opts(edges: Option<usize>, tol: Option<f64>) -> PyResult<w::DistanceOptions> {
+fn opts(edges: Option<Int>, tol: Option<f64>) -> PyResult<w::DistanceOptions> {
     let d = w::DistanceOptions::default();
     let o = w::DistanceOptions {
         cone: cone(edges)?,
@@ -355,7 +350,7 @@ impl PyGrasp {
         &self,
         py_: Python<'_>,
         criterion: &str,
-        cone_edges: Option<usize>,
+        cone_edges: Option<Int>,
         tol: Option<f64>,
     ) -> PyResult<PyDistance> {
         let crit = py(w::Criterion::from_str(criterion))?;
@@ -373,17 +368,17 @@ impl PyGrasp {
         py_: Python<'py>,
         u: &Bound<'py, PyAny>,
         criterion: &str,
-        cone_edges: Option<usize>,
+        cone_edges: Option<Int>,
     ) -> PyResult<(f64, Bound<'py, PyArray1<f64>>)> {
         let crit = py(w::Criterion::from_str(criterion))?;
         let c = cone(cone_edges)?;
         match &self.inner {
             AnyGrasp::Spatial(g) => {
-                let (q, gr) = g.objective(&fixed::<6>(u, "u")?, crit, c);
+                let (q, gr) = py(g.objective_checked(&fixed::<6>(u, "u")?, crit, c))?;
                 Ok((q, vec1(py_, gr.as_slice().to_vec())))
             }
             AnyGrasp::Planar(g) => {
-                let (q, gr) = g.objective(&fixed::<3>(u, "u")?, crit, c);
+                let (q, gr) = py(g.objective_checked(&fixed::<3>(u, "u")?, crit, c))?;
                 Ok((q, vec1(py_, gr.as_slice().to_vec())))
             }
         }
@@ -392,8 +387,12 @@ impl PyGrasp {
     /// `q_{W_c^M}(u)` by the literal `2^m − 1` subset enumeration (eqs. 39–40).
     fn q_wm_enumerated(&self, u: &Bound<'_, PyAny>) -> PyResult<f64> {
         match &self.inner {
-            AnyGrasp::Spatial(g) => py(g.q_wm_enumerated(&fixed::<6>(u, "u")?, w::Cone::Exact)),
-            AnyGrasp::Planar(g) => py(g.q_wm_enumerated(&fixed::<3>(u, "u")?, w::Cone::Exact)),
+            AnyGrasp::Spatial(g) => {
+                py(g.q_wm_enumerated_checked(&fixed::<6>(u, "u")?, w::Cone::Exact))
+            }
+            AnyGrasp::Planar(g) => {
+                py(g.q_wm_enumerated_checked(&fixed::<3>(u, "u")?, w::Cone::Exact))
+            }
         }
     }
 
@@ -454,8 +453,9 @@ fn batch3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<(usize, usize, usize, 
 }
 
 /// `d(0, W)` for a batch of grasps with `m` contacts each; the GIL is released and the work
-/// runs on rayon (`threads` = size of a local pool; None = all cores). `tol` is the
-/// certificate width of `Grasp.distance` (None = 1e-10).
+/// runs on rayon (`threads` = size of a local pool, at most 256; None = all cores), and
+/// Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = 1e-10).
+/// Errors name entries as passed: `mu[g]` or `mu[g, i]`, `normals[g, i]`, `grasp g: ...`.
 #[pyfunction]
 #[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None))]
 #[allow(clippy::too_many_arguments)]
@@ -469,8 +469,8 @@ fn distance_batch<'py>(
     mu_s: Option<&Bound<'py, PyAny>>,
     torque_origin: Option<&Bound<'py, PyAny>>,
     length_scale: Option<f64>,
-    cone_edges: Option<usize>,
-    threads: Option<usize>,
+    cone_edges: Option<Int>,
+    threads: Option<Int>,
     tangents: Option<&Bound<'py, PyAny>>,
     return_u: bool,
     tol: Option<f64>,
@@ -512,7 +512,10 @@ fn distance_batch<'py>(
         criterion: py(w::Criterion::from_str(criterion))?,
         options: opts(cone_edges, tol)?,
     };
-    let r = py(py_.detach(|| w::distance_batch(&spec, threads)))?;
+    let threads = opt_count(threads, "threads")?;
+    let r = py(interruptible(py_, |c| {
+        w::distance_batch_with(&spec, threads, c)
+    })?)?;
     let d = vec1(py_, r.d).into_any().unbind();
     if return_u {
         let u = matrix(py_, b, r.wrench_dim, r.u).into_any().unbind();
