@@ -131,7 +131,8 @@ fn broadcast<'v>(
     }
 }
 
-/// Checks every entry of a broadcast coefficient array (`μ` or `μ_s`: finite, `≥ 0`) and names
+/// Checks every entry of a broadcast coefficient array (`μ` or `μ_s`, as
+/// [`ContactModel::validate`] does) and names
 /// a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per grasp) or
 /// `mu[g, i]` (one per contact).
 fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize) -> Result<()> {
@@ -141,22 +142,12 @@ fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize) -> Result<()> {
             n if n == b => (None, j),
             _ => (Some(j / m), j % m),
         };
-        let e = if !x.is_finite() {
-            GraspqError::NonFinite {
-                item: item.into(),
-                index,
-                value: x,
-            }
-        } else if x < 0.0 {
-            GraspqError::OutOfRange {
-                item: item.into(),
-                index,
-                requirement: ">= 0".into(),
-                value: x,
-            }
-        } else {
-            continue;
-        };
+        let check = match item {
+            "mu" => ContactModel::Pcwf { mu: x },
+            _ => ContactModel::Sfcl { mu: 0.0, mu_s: x },
+        }
+        .validate(index);
+        let Err(e) = check else { continue };
         return Err(match grasp {
             Some(g) => e.in_grasp(g),
             None => e,
