@@ -1,22 +1,81 @@
-"""The exception hierarchy of the wheel: every input error is a ValueError subclass."""
+"""The exception hierarchy of the wheel, and every class raised by a real call.
 
-import re
+Every input error is a ValueError subclass of `GraspqError`; files that cannot be read raise
+`OSError` subclasses and interrupted calls `KeyboardInterrupt`. `gq.ERROR_CLASSES` maps each
+kind of the core to its class; `TRIGGERS` below raises each of them through the public API.
+"""
+
+import _thread
+import threading
 from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pytest
 
 import graspq as gq
 
-
-def core_kinds() -> list[str]:
-    """`GraspqError::KINDS` read from the core's source, the one list of error kinds."""
-    src = (Path(__file__).resolve().parents[2] / "crates/graspq-core/src/error.rs").read_text()
-    m = re.search(r"pub const KINDS: &'static \[&'static str\] = &\[(.*?)\];", src, re.S)
-    assert m, "GraspqError::KINDS not found in graspq-core's error.rs"
-    kinds = re.findall(r'"(\w+)"', m.group(1))
-    assert kinds
-    return kinds
+NAN = float("nan")
 
 
-KINDS = core_kinds()
+def regular(n: int) -> np.ndarray:
+    a = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    return np.stack([np.cos(a), np.sin(a)], axis=1)
+
+
+def interrupt_a_long_fixture() -> None:
+    # Ctrl-C (simulated SIGINT) while a 200-gon's 1.3 million edge triplets are searched.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    try:
+        gq.optimal_fixture(regular(200))
+    finally:
+        timer.cancel()
+
+
+def bad_obj(tmp: Path) -> None:
+    f = tmp / "bad.obj"
+    f.write_text("v 0 0 0\nf 1 2 x\n")
+    gq.Mesh.load(f)
+
+
+E = [0.0, 0.0, 1.0]
+TRIGGERS: dict[str, tuple[Callable[[Path], object], str]] = {
+    "NonFinite": (lambda t: gq.Contact.pcwf([NAN, 0, 0], E, 0.5), "points[0] is not finite"),
+    "Shape": (lambda t: gq.Contact.pcwf([0, 0, 0, 0], [0, 0, 1, 0], 0.5), "p has shape (4,)"),
+    "Empty": (lambda t: gq.Grasp([]), "contacts is empty"),
+    "NotSymmetric": (
+        lambda t: gq.principal_stiffness([[1, 2, 0], [0, 1, 0], [0, 0, 1]]),
+        "K is not symmetric",
+    ),
+    "NotPositiveDefinite": (
+        lambda t: gq.principal_stiffness(-np.eye(3)),
+        "is not positive definite",
+    ),
+    "OutOfRange": (lambda t: gq.Contact.pcwf([0, 0, 0], E, -1.0), "mu[0] must be >= 0 (got -1)"),
+    "NotUnit": (lambda t: gq.Contact.fpc([0, 0, 0], [0, 0, 2]), "normals[0] has norm 2"),
+    "Degenerate": (
+        lambda t: gq.Grasp([gq.Contact.fpc([0, 0, 0], E), gq.Contact.fpc([0, 0, 0], E)]),
+        "contacts is degenerate",
+    ),
+    "NotOrthogonal": (
+        lambda t: gq.Contact.fpc([0, 0, 0], E, tangent=E),
+        "tangents[0] is not orthogonal",
+    ),
+    "UnknownName": (
+        lambda t: gq.Grasp(
+            [gq.Contact.fpc([0, 0, 0], E), gq.Contact.fpc([1, 0, 0], E)]
+        ).distance("W3"),
+        'criterion "W3" is not known; expected one of "w1", "wm"',
+    ),
+    "Parse": (bad_obj, "cannot parse "),
+    "ResourceLimit": (
+        lambda t: gq.Box([0, 0, 0], [1, 1, 1]).to_mesh(1).sample_contacts(10**9),
+        "n = 1000000000 exceeds the limit of 10000000: 1000000000 samples would need 56.0 GB",
+    ),
+    "Io": (lambda t: gq.Mesh.load(t / "missing.stl"), "No such file or directory"),
+    "Interrupted": (lambda t: interrupt_a_long_fixture(), ""),
+}
 
 
 def test_base_is_value_error() -> None:
@@ -24,11 +83,15 @@ def test_base_is_value_error() -> None:
     assert gq.GraspqError.__name__ == "GraspqError"
 
 
-def test_every_kind_has_a_subclass() -> None:
-    for kind in KINDS:
-        cls = getattr(gq, kind + "Error")
-        assert issubclass(cls, gq.GraspqError), kind
-        assert issubclass(cls, ValueError), kind
+def test_every_kind_has_a_class_and_a_trigger() -> None:
+    assert set(gq.ERROR_CLASSES) == set(TRIGGERS)
+    assert gq.ERROR_CLASSES["Io"] is OSError
+    assert gq.ERROR_CLASSES["Interrupted"] is KeyboardInterrupt
+    for kind, cls in gq.ERROR_CLASSES.items():
+        if kind in ("Io", "Interrupted"):
+            continue
+        assert cls is getattr(gq, kind + "Error")
+        assert issubclass(cls, gq.GraspqError) and issubclass(cls, ValueError), kind
         assert cls.__name__ == kind + "Error"
     # and no error class without a core kind
     classes = {
@@ -36,7 +99,21 @@ def test_every_kind_has_a_subclass() -> None:
         for name, obj in vars(gq).items()
         if isinstance(obj, type) and issubclass(obj, gq.GraspqError) and obj is not gq.GraspqError
     }
-    assert classes == {kind + "Error" for kind in KINDS}
+    assert classes == {k + "Error" for k in gq.ERROR_CLASSES if k not in ("Io", "Interrupted")}
+
+
+@pytest.mark.parametrize("kind", sorted(TRIGGERS))
+def test_every_class_is_raised(kind: str, tmp_path: Path) -> None:
+    call, message = TRIGGERS[kind]
+    with pytest.raises(gq.ERROR_CLASSES[kind]) as e:
+        call(tmp_path)
+    assert message in str(e.value)
+    if kind == "Io":
+        assert isinstance(e.value, FileNotFoundError)
+        assert e.value.filename == str(tmp_path / "missing.stl")
+    # An input error is not also a file error, and the other way round.
+    if kind not in ("Io", "Interrupted"):
+        assert not isinstance(e.value, OSError)
 
 
 def test_version_matches_package_metadata() -> None:

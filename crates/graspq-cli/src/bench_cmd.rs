@@ -127,6 +127,7 @@ pub fn run(args: Args) -> Result<(), String> {
     };
     base.validate().map_err(|e| format!("--tol: {e}"))?;
     let threads = match args.threads {
+        Some(0) => return Err("--threads must be >= 1 (got 0)".into()),
         Some(t) => {
             w::check_threads(t).map_err(|e| format!("--{e}"))?;
             t
