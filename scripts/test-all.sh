@@ -9,6 +9,9 @@ export CARGO_TERM_COLOR=never
 # PROPTEST_RNG_SEED=$RANDOM bash scripts/test-all.sh); failures found that way are kept in
 # tests/*.proptest-regressions and re-run first.
 export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261214}"
+# The fuzz harnesses (tests/fuzz.rs, crates/graspq-cli/tests/cli_fuzz.rs) run a brief seeded pass
+# inside `cargo test` (FUZZ_CASES per target); a long run is `bash scripts/fuzz.sh MINUTES`.
+export FUZZ_CASES="${FUZZ_CASES:-256}"
 
 echo "== cargo fmt --check"
 cargo fmt --all --check

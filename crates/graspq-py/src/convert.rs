@@ -191,7 +191,7 @@ pub enum Int {
     /// An integer beyond `i128`, with its sign and value as a float (for messages).
     Huge(f64),
     /// Not an integer (a float, a string, ...): the type's name is kept for the message.
-    NotInt(&'static str),
+    Other(&'static str),
 }
 
 impl<'a, 'py> FromPyObject<'a, 'py> for Int {
@@ -210,7 +210,7 @@ impl<'a, 'py> FromPyObject<'a, 'py> for Int {
             let negative = obj.lt(0).unwrap_or(false);
             return Ok(Int::Huge(if negative { -f.abs() } else { f.abs() }));
         }
-        Ok(Int::NotInt(if obj.is_instance_of::<PyFloat>() {
+        Ok(Int::Other(if obj.is_instance_of::<PyFloat>() {
             "float"
         } else {
             "not an integer"
@@ -240,7 +240,7 @@ impl Int {
                 requirement: "< 2**64".into(),
                 value: f,
             })),
-            Int::NotInt(t) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            Int::Other(t) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
                 "{item} must be an integer (got {t})"
             ))),
         }

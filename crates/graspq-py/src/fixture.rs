@@ -234,7 +234,11 @@ fn optimal_fixture(
     let (n, _, v) = rows(vertices, "vertices", &[2])?;
     let count = py(fx::FingerCount::from_count(fingers.count("fingers")?))?;
     // Before the polygon's O(n²) simplicity check.
-    py(graspq_core::limits::check_fixture("vertices", count.get(), n))?;
+    py(graspq_core::limits::check_fixture(
+        "vertices",
+        count.get(),
+        n,
+    ))?;
     let polygon = py(Polygon::new(&points_of::<2>(&v)))?;
     let stiffness = k.0;
     let options = fx::FixtureOptions {

@@ -5,8 +5,8 @@ use crate::convert::{
     Int, array, dense, fixed, flat, indices, matrix, points_of, rows, shape_error, stack, vec1,
     vector,
 };
-use crate::run::interruptible;
 use crate::errors::{error, py};
+use crate::run::interruptible;
 use graspq_core::GraspqError;
 use graspq_core::grasp_search as gs;
 use graspq_core::mesh::{self as gm, Surface};
@@ -138,7 +138,9 @@ impl PyMesh {
     #[pyo3(text_signature = "($self, n, seed=0)")]
     fn sample_contacts<'py>(&self, py_: Python<'py>, n: Int, seed: Int) -> PyResult<Pair2<'py>> {
         let (n, seed) = (n.count("n")?, seed.seed("seed")?);
-        let s = py(interruptible(py_, |_| self.inner.sample_contacts(n, seed))?)?;
+        let s = py(interruptible(py_, |c| {
+            self.inner.sample_contacts_with(n, seed, c)
+        })?)?;
         Ok(surface_arrays(py_, &s))
     }
 
@@ -154,7 +156,9 @@ impl PyMesh {
         seed: Int,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let (n, seed) = (n.count("n")?, seed.seed("seed")?);
-        let pairs = py(interruptible(py_, |_| self.inner.sample_antipodal(n, mu, seed))?)?;
+        let pairs = py(interruptible(py_, |_| {
+            self.inner.sample_antipodal(n, mu, seed)
+        })?)?;
         let k = pairs.len();
         let p = flat(
             pairs
@@ -570,7 +574,9 @@ fn criterion_of(
 /// baseline).
 #[pyfunction]
 #[pyo3(signature = (object, contact_types, initial, bounds=None, criterion="w1", starts=Int::from(8), seed=Int::from(0), mu=0.5, mu_s=0.0, max_iter=Int::from(40), kn=1.0, kt=1.0, local_look=true))]
-#[pyo3(text_signature = "(object, contact_types, initial, bounds=None, criterion=\"w1\", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=True)")]
+#[pyo3(
+    text_signature = "(object, contact_types, initial, bounds=None, criterion=\"w1\", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=True)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn optimize_grasp<'py>(
     py_: Python<'py>,

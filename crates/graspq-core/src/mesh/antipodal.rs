@@ -26,6 +26,17 @@ impl Mesh {
     /// back for objects that have few (an outcome, not an error). Seeded and reproducible. `n`
     /// beyond [`crate::limits::MAX_ANTIPODAL_PAIRS`] is refused (`ResourceLimit`).
     pub fn sample_antipodal(&self, n: usize, mu: f64, seed: u64) -> Result<Vec<AntipodalPair>> {
+        self.sample_antipodal_with(n, mu, seed, &crate::control::Control::default())
+    }
+
+    /// [`Mesh::sample_antipodal`], checking `control` every 4096 attempts.
+    pub fn sample_antipodal_with(
+        &self,
+        n: usize,
+        mu: f64,
+        seed: u64,
+        control: &crate::control::Control,
+    ) -> Result<Vec<AntipodalPair>> {
         if !mu.is_finite() {
             return Err(GraspqError::NonFinite {
                 item: "mu".into(),
@@ -59,6 +70,9 @@ impl Mesh {
         let mut out = Vec::with_capacity(n);
         let mut attempts = 0usize;
         while out.len() < n && attempts < ANTIPODAL_ATTEMPTS_PER_PAIR * n {
+            if attempts % 4096 == 0 {
+                control.check()?;
+            }
             attempts += 1;
             let face = self.face_at_area_fraction(rng.uniform());
             let (u1, u2) = (rng.uniform(), rng.uniform());

@@ -3,6 +3,7 @@
 use super::rng::SeededRng;
 use super::triangle_mesh::Mesh;
 use crate::Result;
+use crate::control::Control;
 use crate::limits::{self, MAX_SAMPLES};
 use nalgebra::{Point3, Vector3};
 
@@ -45,11 +46,28 @@ impl Mesh {
     /// The same `seed` gives the same points (the first `n` of [`Mesh::sample_iter`]).
     /// `n` beyond [`MAX_SAMPLES`] is refused (`ResourceLimit`) before allocating.
     pub fn sample_contacts(&self, n: usize, seed: u64) -> Result<Vec<SurfacePoint>> {
+        self.sample_contacts_with(n, seed, &Control::default())
+    }
+
+    /// [`Mesh::sample_contacts`], checking `control` every 65 536 samples.
+    pub fn sample_contacts_with(
+        &self,
+        n: usize,
+        seed: u64,
+        control: &Control,
+    ) -> Result<Vec<SurfacePoint>> {
         limits::check("n", n as u128, MAX_SAMPLES as u128, || {
             let b = n as u128 * std::mem::size_of::<SurfacePoint>() as u128;
             format!("{n} samples would need {}", limits::bytes(b))
         })?;
-        Ok(self.sample_iter(seed).take(n).collect())
+        let mut out = Vec::with_capacity(n);
+        for (k, p) in self.sample_iter(seed).take(n).enumerate() {
+            if k % (1 << 16) == 0 {
+                control.check()?;
+            }
+            out.push(p);
+        }
+        Ok(out)
     }
 
     /// The endless seeded stream of area-weighted samples that [`Mesh::sample_contacts`]

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# A long fuzz run of graspq: the parsers (OBJ, STL), the numeric entry points and the CLI's JSON
+# inputs, round after round with a new seed each, for MINUTES minutes (default 10):
+#
+#     bash scripts/fuzz.sh 60
+#
+# CI runs the same harnesses briefly (tests/fuzz.rs: 256 cases per target; the CLI's
+# crates/graspq-cli/tests/cli_fuzz.rs: 24 inputs per command) from a fixed seed. A finding stops
+# the run with the failing input; proptest keeps it in tests/fuzz.proptest-regressions, which is
+# committed so that every later run tries it first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+minutes="${1:-10}"
+cases="${FUZZ_CASES:-20000}"
+cli_cases="${FUZZ_CLI_CASES:-300}"
+export CARGO_TERM_COLOR=never
+cargo build --release --locked --tests -p graspq -p graspq-cli
+end=$((SECONDS + 60 * minutes))
+round=0
+total=0
+while [ "$SECONDS" -lt "$end" ]; do
+    seed=$((RANDOM * 32768 + RANDOM))
+    echo "== round $round, seed $seed"
+    FUZZ_CASES="$cases" PROPTEST_RNG_SEED="$seed" \
+        cargo test --release --locked -q --test fuzz
+    FUZZ_CASES="$cli_cases" FUZZ_SEED="$seed" \
+        cargo test --release --locked -q -p graspq-cli --test cli_fuzz
+    round=$((round + 1))
+    total=$((total + 8 * cases + 7 * cli_cases))
+done
+echo "== $round rounds, about $total inputs, in $SECONDS s: no finding"
