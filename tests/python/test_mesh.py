@@ -151,13 +151,13 @@ def test_bad_meshes_raise_clear_errors():
         gq.Mesh(v, f[:3])
     with pytest.raises(gq.ShapeError):
         gq.Mesh(v[:, :2], f)
-    with pytest.raises(gq.DegenerateError, match="cannot read mesh"):
+    with pytest.raises(FileNotFoundError, match="No such file or directory"):
         gq.Mesh.load("/nonexistent/graspq/x.obj")
     with pytest.raises(gq.OutOfRangeError):
         gq.Sphere([0, 0, 0], -1.0)
     with pytest.raises(gq.OutOfRangeError):
         box_mesh().sample_antipodal(3, -0.5)
-    with pytest.raises(gq.OutOfRangeError):
+    with pytest.raises(gq.UnknownNameError):
         gq.score(box_mesh(), np.zeros((2, 3)) + [[41, 0, 0], [-39, 0, 0]], [[-1, 0, 0], [1, 0, 0]], contact="nope")
     with pytest.raises(gq.NotUnitError):
         box_mesh().cast_ray([0, 0, 0], [0, 0, 0])

@@ -126,7 +126,7 @@ def test_planar_and_soft_fingers_and_classic_metrics():
             gq.DegenerateError,
         ),
         (lambda: gq.Grasp([]), gq.EmptyError),
-        (lambda: cuboid(0, 0).distance("w3"), gq.OutOfRangeError),
+        (lambda: cuboid(0, 0).distance("w3"), gq.UnknownNameError),
         (lambda: gq.distance_batch(np.zeros((2, 3)), np.zeros((2, 3)), 0.5), gq.ShapeError),
         (
             lambda: gq.distance_batch(*sphere_batch(2, 3), 0.5, threads=0),
