@@ -26,6 +26,6 @@ while [ "$SECONDS" -lt "$end" ]; do
     FUZZ_CASES="$cli_cases" FUZZ_SEED="$seed" \
         cargo test --release --locked -q -p graspq-cli --test cli_fuzz
     round=$((round + 1))
-    total=$((total + 8 * cases + 7 * cli_cases))
+    total=$((total + 8 * cases + 6 * (cli_cases + 2)))
 done
 echo "== $round rounds, about $total inputs, in $SECONDS s: no finding"
