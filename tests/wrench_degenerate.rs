@@ -461,6 +461,26 @@ fn wrenches_too_large_for_floating_point_are_an_error_naming_the_contact() {
     let e = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap_err();
     assert_eq!(e.kind(), "OutOfRange");
     assert!(e.to_string().starts_with("contacts[1]"), "{e}");
+    // friction 1e120 times the normal wrench: beyond MAX_EXTENT_RATIO, whatever the unit
+    for s in [1e-30, 1.0, 1e30] {
+        let cs = vec![
+            contact(x * s, -x, ContactModel::Pcwf { mu: 0.5 }),
+            contact(
+                -x * s,
+                x,
+                ContactModel::Sfcl {
+                    mu: 0.5,
+                    mu_s: 1e120 * s,
+                },
+            ),
+        ];
+        let e = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap_err();
+        assert!(
+            e.to_string().starts_with("contacts[1]") && e.kind() == "OutOfRange",
+            "{e}"
+        );
+    }
+    assert!(MAX_EXTENT_RATIO >= 1e100);
 }
 
 /// The planar counterpart of [`check`] (3-D wrench space `(f_x, f_y, τ)`), under a rotation by

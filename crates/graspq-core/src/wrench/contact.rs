@@ -15,31 +15,6 @@ pub const UNIT_TOLERANCE: f64 = 1e-6;
 /// Accepted `|n·t|` for a caller-given unit tangent `t` ([`GraspqError::NotOrthogonal`] beyond).
 pub const ORTHOGONALITY_TOLERANCE: f64 = 1e-6;
 
-/// Largest friction coefficient `μ` accepted. A cone of `μ = 10⁶` has a half-angle within
-/// `10⁻⁶` rad of 90° (friction as good as infinite); far larger values overflow the cone
-/// arithmetic (`μ = 10³⁰⁰` made `d = −inf`, found by the fuzz harness).
-pub const MAX_FRICTION: f64 = 1e6;
-
-/// Largest magnitude of a length (a contact coordinate, `μ_s`) accepted: `10⁵⁰`, so that the
-/// squares and products of the cone arithmetic stay finite (`μ_s = 10³⁰⁰` made `d = −inf`,
-/// found by the fuzz harness). Any physical scale, in any unit, is far inside.
-pub const MAX_LENGTH: f64 = 1e50;
-
-/// `Err(OutOfRange)` for a length beyond [`MAX_LENGTH`].
-fn check_length(item: &str, index: usize, v: &[f64]) -> Result<()> {
-    for &x in v {
-        if x.abs() > MAX_LENGTH {
-            return Err(GraspqError::OutOfRange {
-                item: item.into(),
-                index,
-                requirement: format!("within ±{MAX_LENGTH:e} (MAX_LENGTH)"),
-                value: x,
-            });
-        }
-    }
-    Ok(())
-}
-
 /// The friction law at a spatial contact (ZQ eqs. 1–4). `μ_s` of the soft fingers is a length
 /// (torsional friction coefficient, same length unit as the contact positions).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -108,8 +83,9 @@ impl ContactModel {
         }
     }
 
-    /// Checks `0 ≤ μ ≤ MAX_FRICTION`, `μ_s ≥ 0`, both finite; `index` names the contact in
-    /// errors.
+    /// Checks `μ ≥ 0`, `μ_s ≥ 0`, both finite; `index` names the contact in errors. (How large
+    /// they may be relative to the contact's normal wrench is checked where the grasp is built,
+    /// see [`crate::wrench::grasp_matrix`].)
     pub fn validate(&self, index: usize) -> Result<()> {
         let check = |item: &str, v: f64| -> Result<()> {
             if !v.is_finite() {
@@ -124,17 +100,6 @@ impl ContactModel {
                     item: item.into(),
                     index,
                     requirement: ">= 0".into(),
-                    value: v,
-                });
-            }
-            if item == "mu_s" {
-                check_length(item, index, &[v])?;
-            }
-            if item == "mu" && v > MAX_FRICTION {
-                return Err(GraspqError::OutOfRange {
-                    item: item.into(),
-                    index,
-                    requirement: format!("<= {MAX_FRICTION:e} (MAX_FRICTION)"),
                     value: v,
                 });
             }
@@ -213,7 +178,6 @@ impl SpatialContact {
         tangent: Option<Vector3<f64>>,
     ) -> Result<Self> {
         check_finite("points", index, point.as_slice())?;
-        check_length("points", index, point.as_slice())?;
         let n = unit3("normals", index, normal)?;
         model.validate(index)?;
         let t = match tangent {
@@ -321,7 +285,6 @@ impl PlanarContact {
         model: PlanarModel,
     ) -> Result<Self> {
         check_finite("points", index, point.as_slice())?;
-        check_length("points", index, point.as_slice())?;
         check_finite("normals", index, normal.as_slice())?;
         let nn = normal.norm();
         if (nn - 1.0).abs() > UNIT_TOLERANCE {

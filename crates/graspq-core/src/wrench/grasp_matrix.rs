@@ -192,9 +192,18 @@ pub(crate) fn frame_scales<const N: usize>(
     }
 }
 
+/// Largest ratio of a contact's friction extent (`μ(‖b‖ + ‖c‖) + μ_s‖s‖`) to its normal
+/// wrench `‖a‖` accepted. The distances normalise the wrench set to extent one (see
+/// [`super::distance`]), which leaves the normal wrench at `1/ratio`; squares of such numbers
+/// stay far from underflow up to here (1e100 is a cone within 1e-100 rad of a half-space, or a
+/// torsion coefficient 1e100 times the grasp's size). The check is unit-free.
+pub const MAX_EXTENT_RATIO: f64 = 1e100;
+
 /// Checks that every contact's wrench set is representable: the columns and their extent
-/// (columns times `μ`, `μ_s`) finite. Contacts far beyond the torque origin, or friction
-/// coefficients near `f64::MAX`, would otherwise give infinite wrenches and a NaN distance.
+/// (columns times `μ`, `μ_s`) finite, and the friction part within [`MAX_EXTENT_RATIO`] of the
+/// normal wrench. Contacts far beyond the torque origin, or friction coefficients near
+/// `f64::MAX`, would otherwise give infinite wrenches and a NaN distance (`μ = 1e300` gave
+/// `d = −inf`, found by fuzzing).
 fn check_columns<const D: usize>(cols: &[ContactColumns<D>]) -> Result<()> {
     for (i, c) in cols.iter().enumerate() {
         let e = c.extent();
@@ -205,6 +214,19 @@ fn check_columns<const D: usize>(cols: &[ContactColumns<D>]) -> Result<()> {
                 requirement: "wrenches (force scale, torque arm, mu, mu_s) whose product is finite"
                     .into(),
                 value: e,
+            });
+        }
+        let normal = c.a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let ratio = (e - normal) / normal;
+        if !(ratio <= MAX_EXTENT_RATIO) {
+            return Err(GraspqError::OutOfRange {
+                item: "contacts".into(),
+                index: i,
+                requirement: format!(
+                    "friction (mu, and mu_s over the grasp's size) at most {MAX_EXTENT_RATIO:e} \
+                     times the normal force's wrench"
+                ),
+                value: ratio,
             });
         }
     }

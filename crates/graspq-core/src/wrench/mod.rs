@@ -33,5 +33,5 @@ pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tang
 pub use distance::{
     Distance, DistanceOptions, distance_exceeds, distance_of, local_worst_direction,
 };
-pub use grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
+pub use grasp_matrix::{ContactColumns, MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use support::{Cone, contact_q, contact_support, linearised_generators};
