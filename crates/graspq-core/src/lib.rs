@@ -11,6 +11,8 @@
 //!   sampling, projection, ray casting, antipodal pairs.
 //! * [`grasp_search`] — scoring grasps on objects (both families of measures) and searching
 //!   for the best contacts (parametric and on meshes).
+//! * [`draw`] — pictures: a grasp in orthographic views (SVG) and as a 3-D scene (PLY), heat
+//!   maps (ZQ Fig. 4), line plots; the SVG writing the fixture pictures share.
 //! * [`solve`] — the only module that talks to the conic solver (clarabel).
 //! * [`error`] — the one error type, [`GraspqError`].
 //! * [`limits`] — the largest requests accepted (checked before allocating).
@@ -18,6 +20,7 @@
 //!
 //! Planar and spatial problems are distinct types (`Planar*` / `Spatial*`), never a runtime flag.
 pub mod control;
+pub mod draw;
 pub mod error;
 pub mod fixture;
 pub mod geometry;

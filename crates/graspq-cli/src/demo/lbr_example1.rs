@@ -139,7 +139,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         y_from_zero: true,
     };
     let path = out.join("lbr_example1_q_lambda.svg");
-    plot.write(&path)?;
+    crate::svg::write(&path, &plot.to_svg())?;
     outln!("wrote {}", path.display());
     Ok(())
 }

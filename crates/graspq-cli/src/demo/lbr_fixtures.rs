@@ -44,8 +44,9 @@ fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Re
 
 fn picture(out: &Path, name: &str, f: &Fixture, title: &str) -> Result<(), String> {
     let path = out.join(name);
-    std::fs::write(&path, fx::fixture_svg(f, title))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    crate::svg::write(&path, &fx::fixture_svg(f, title))?;
+    outln!("  {:<10} wrote {}", "", path.display());
+    Ok(())
 }
 
 fn combo<'a>(f: &'a Fixture, edges: &[usize]) -> Option<&'a fx::FixtureGrasp> {

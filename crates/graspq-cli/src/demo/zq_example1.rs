@@ -6,6 +6,10 @@
 //! With the invariant `G_i` (eqs. 28–32) the grasp depends on `s1 + s2` only: changing `s1 − s2`
 //! translates all four contacts together, and Theorem 1 makes `d` invariant under that frame
 //! change. The grid is therefore computed once per distinct `s1 + s2` (41 values) and filled in.
+//!
+//! Writes the grid as CSV and as Fig. 4's picture: four heat maps (rows: the two criteria, each
+//! with one colour scale; columns: exact and 4-sided cones), every minimum marked.
+use graspq_core::draw::{GridAxis, HeatMap, HeatPanel, HeatRow, grid_argmin};
 use graspq_core::wrench as w;
 use nalgebra::Vector3;
 
@@ -64,18 +68,6 @@ pub fn grids(tangents: Tangents, cone: w::Cone) -> [Vec<Vec<f64>>; 2] {
     })
 }
 
-fn argmin(g: &[Vec<f64>]) -> (usize, usize, f64) {
-    let mut best = (0, 0, f64::INFINITY);
-    for (i, row) in g.iter().enumerate() {
-        for (j, &v) in row.iter().enumerate() {
-            if v < best.2 {
-                best = (i, j, v);
-            }
-        }
-    }
-    best
-}
-
 /// Mean `|exact − linearised|` over the grid.
 pub fn mean_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
     let (mut s, mut n) = (0.0, 0);
@@ -88,14 +80,47 @@ pub fn mean_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
     s / n as f64
 }
 
-/// Prints the paper-vs-computed table and writes the grid as CSV.
+/// ZQ Fig. 4 as heat maps: `[w1, wm]` exact and `[l1, lm]` with 4-sided cones (tangent ∥ x).
+pub fn fig4(exact: [&[Vec<f64>]; 2], linear: [&[Vec<f64>]; 2]) -> HeatMap {
+    let axis = |s: &str| GridAxis {
+        label: format!("{s} (mm)"),
+        start: 0.0,
+        step: 2.0,
+    };
+    let row = |k: usize, name: &str| HeatRow {
+        label: format!("{name} (N·mm)"),
+        panels: vec![
+            HeatPanel {
+                title: format!("{name}, exact cones"),
+                values: exact[k].to_vec(),
+            },
+            HeatPanel {
+                title: format!("{name}, 4-sided cones (edges ∥ x)"),
+                values: linear[k].to_vec(),
+            },
+        ],
+    };
+    HeatMap {
+        title: "ZQ Fig. 4: cuboid 80×30×30 mm, four PCwF (μ = 0.2), contacts moved by s1, s2"
+            .into(),
+        x: axis("s1"),
+        y: axis("s2"),
+        rows: vec![row(0, "d(0, W_c^1)"), row(1, "d(0, W_c^M)")],
+        digits: 4,
+        cell_px: 12.0,
+    }
+}
+
+/// Prints the paper-vs-computed table and writes the grid as CSV and as Fig. 4's heat maps.
 pub fn run(out: &std::path::Path) -> Result<(), String> {
     outln!("\n== ZQ Example 1: cuboid 80x30x30 mm, 4 PCwF (mu = 0.2), 21x21 grid of (s1, s2) ==");
     let [w1, wm] = grids(Tangents::Axis, w::Cone::Exact); // exact cones: tangents do not matter
     let lin = w::Cone::Linearised { edges: 4 };
     let [l1, lm] = grids(Tangents::Axis, lin);
-    let (i1, j1, v1) = argmin(&w1);
-    let (im, jm, vm) = argmin(&wm);
+    // the same argmin as the picture marks
+    let no_min = || "the grid has no finite value".to_string();
+    let (i1, j1, v1) = grid_argmin(&w1).ok_or_else(no_min)?;
+    let (im, jm, vm) = grid_argmin(&wm).ok_or_else(no_min)?;
     outln!("{:<46} {:>16} {:>22}", "quantity", "paper", "computed");
     outln!(
         "{:<46} {:>16} {:>22}",
@@ -173,5 +198,11 @@ pub fn run(out: &std::path::Path) -> Result<(), String> {
     }
     std::fs::write(&path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     outln!("grid written to {}", path.display());
+    let svg = fig4([&w1, &wm], [&l1, &lm])
+        .to_svg()
+        .map_err(|e| e.to_string())?;
+    let path = out.join("zq_example1_fig4.svg");
+    crate::svg::write(&path, &svg)?;
+    outln!("wrote {}", path.display());
     Ok(())
 }

@@ -4,9 +4,17 @@
 //! C4–C5 soft fingers (linear model, μ = 0.2, μ_s = 0.4 mm) with (α4, β4) ∈ [40,120]×[0,π] and
 //! (α5, β5) ∈ [40,120]×[π,2π]. The search minimises the certified `d(0, W_c^1)`, then
 //! `d(0, W_c^M)` from that optimum (the paper found the same grasp optimal for both).
+//!
+//! Draws the grasp found (Fig. 5) in front, top and side views and as a PLY scene: the head is
+//! the solid common to `S1`, `S2` and `S3` (the ellipsoid capped by the spheres), the handle
+//! `S4` is drawn from the head's centre plane `y = 0` to `y = 120` mm (the paper bounds only the
+//! contacts' `α`, to [40, 120]).
+use graspq_core::draw::{self, Body, DrawContact, PlyOptions, ViewOptions};
 use graspq_core::grasp_search::{
     ParamContact, SearchCriterion, SearchOptions, SearchResult, optimize_parametric,
 };
+use graspq_core::mesh::{Cylinder, Surface};
+use nalgebra::Point3;
 use std::path::Path;
 
 use graspq_core::grasp_search::{ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer as hammer};
@@ -34,8 +42,48 @@ fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String
     Ok(())
 }
 
-/// Runs the hammer search and prints paper vs computed.
-pub fn run(_out: &Path) -> Result<(), String> {
+/// Writes `zq_hammer_grasp.svg` (three views) and `zq_hammer_grasp.ply` of the grasp `r`.
+fn pictures(out: &Path, h: &[ParamContact], r: &SearchResult, caption: &str) -> Result<(), String> {
+    let e = |e: graspq_core::GraspqError| e.to_string();
+    let parts: Vec<_> = h[..3].iter().map(|c| c.surface.clone()).collect();
+    let head = draw::solid_mesh(&parts, 48).map_err(e)?;
+    let handle = Cylinder::new(Point3::origin(), (8.0, 10.0), (0.0, 120.0))
+        .and_then(|c| c.to_mesh(24))
+        .map_err(e)?;
+    let bodies = [
+        Body {
+            mesh: &handle,
+            label: "handle S4: x = 8 cos β, y = α, z = 10 sin β",
+        },
+        Body {
+            mesh: &head,
+            label: "head: ellipsoid S3 (20, 20, 50) capped by the spheres S1, S2 (radius 100, z = ∓68)",
+        },
+    ];
+    let models: Vec<_> = h.iter().map(|c| c.model).collect();
+    let mut contacts = DrawContact::from_frames(&r.frames, &models).map_err(e)?;
+    for (c, s) in contacts.iter_mut().zip(["S1", "S2", "S3", "S4", "S4"]) {
+        c.note = format!("on {s}");
+    }
+    let opts = ViewOptions {
+        title: "ZQ Example 2 (Fig. 5): the hammer grasp found".into(),
+        subtitle: caption.into(),
+        unit: "mm".into(),
+        ..Default::default()
+    };
+    let svg = draw::views_svg(&bodies, &contacts, &opts).map_err(e)?;
+    let path = out.join("zq_hammer_grasp.svg");
+    crate::svg::write(&path, &svg)?;
+    outln!("  wrote {}", path.display());
+    let ply = draw::ply(&bodies, &contacts, &PlyOptions::default()).map_err(e)?;
+    let path = out.join("zq_hammer_grasp.ply");
+    crate::svg::write(&path, &ply)?;
+    outln!("  wrote {}", path.display());
+    Ok(())
+}
+
+/// Runs the hammer search, prints paper vs computed and draws the grasp found.
+pub fn run(out: &Path) -> Result<(), String> {
     outln!("\nZQ Example 2 — hammer grasp search (certified d, minimised over C4, C5)");
     outln!("  {:<10} {:>9} {:>10}", "criterion", "paper", "graspq");
     let h = hammer();
@@ -75,5 +123,10 @@ pub fn run(_out: &Path) -> Result<(), String> {
          certified (GJK/EPA bounds). A 9⁴ grid of certified values gives −1.1841 / −2.3389 at\n  \
          α4 = α5 = 40, β4 = 0, β5 = π; the paper itself took 155 s per trial in Matlab."
     );
-    Ok(())
+    let caption = format!(
+        "drawn: the optimum of d(0, W_c^1) = {:.4} (certified; paper {ZQ_HAMMER_PAPER_W1}); the d(0, W_c^M) search reaches {:.4} (paper {ZQ_HAMMER_PAPER_WM})",
+        r1.best_trial().value,
+        rm.best_trial().value
+    );
+    pictures(out, &h, &r1, &caption)
 }
