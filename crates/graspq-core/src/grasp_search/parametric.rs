@@ -105,7 +105,7 @@ impl SearchOptions {
 /// [`crate::wrench::distance`]); the best grasp is re-scored exactly by the caller if needed.
 pub fn search_distance_options() -> DistanceOptions {
     DistanceOptions {
-        tol: 1e-4,
+        tol: 1e-3,
         max_iter: 150,
         ..DistanceOptions::default()
     }
