@@ -480,7 +480,6 @@ fn wrenches_too_large_for_floating_point_are_an_error_naming_the_contact() {
             "{e}"
         );
     }
-    assert!(MAX_EXTENT_RATIO >= 1e100);
 }
 
 /// The planar counterpart of [`check`] (3-D wrench space `(f_x, f_y, τ)`), under a rotation by

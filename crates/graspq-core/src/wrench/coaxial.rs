@@ -72,10 +72,8 @@ pub(crate) fn axis_frame(e: &[f64; 3]) -> [[f64; 6]; 6] {
     ];
     let mut m = [[0.0; 6]; 6];
     for (r, v) in [e, &p, &q].iter().enumerate() {
-        for c in 0..3 {
-            m[r][c] = v[c];
-            m[r + 3][c + 3] = v[c];
-        }
+        m[r][..3].copy_from_slice(&v[..]);
+        m[r + 3][3..].copy_from_slice(&v[..]);
     }
     m
 }
@@ -113,11 +111,11 @@ pub(crate) fn sliced(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> Vec<Conta
 pub(crate) fn lift(m: &[[f64; 6]; 6], v: &[f64; 5]) -> [f64; 6] {
     let mut w = [0.0; 6];
     let mut j = 0;
-    for r in 0..6 {
+    for (r, x) in w.iter_mut().enumerate() {
         if r == DROPPED {
             continue;
         }
-        w[r] = v[j];
+        *x = v[j];
         j += 1;
     }
     let mut out = [0.0; 6];

@@ -218,7 +218,7 @@ fn check_columns<const D: usize>(cols: &[ContactColumns<D>]) -> Result<()> {
         }
         let normal = c.a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let ratio = (e - normal) / normal;
-        if !(ratio <= MAX_EXTENT_RATIO) {
+        if ratio.is_nan() || ratio > MAX_EXTENT_RATIO {
             return Err(GraspqError::OutOfRange {
                 item: "contacts".into(),
                 index: i,
