@@ -103,7 +103,7 @@ fn batches(c: &mut Criterion) {
         tangents: None,
         mu: &[0.5],
         mu_s: &[0.0],
-        contact: BatchContact::Pcwf,
+        contact: ContactKind::Pcwf,
         torque_origin: None,
         length_scale: None,
         criterion: Crit::W1,

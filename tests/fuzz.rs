@@ -218,7 +218,7 @@ proptest! {
             tangents: None,
             mu: &mu,
             mu_s: &[0.0],
-            contact: BatchContact::Pcwf,
+            contact: ContactKind::Pcwf,
             torque_origin: None,
             length_scale: None,
             criterion: Criterion::W1,

@@ -47,7 +47,7 @@ fn spec<'a>(p: &'a [f64], n: &'a [f64], mu: &'a [f64], b: usize) -> BatchSpec<'a
         tangents: None,
         mu,
         mu_s: &[0.0],
-        contact: BatchContact::Pcwf,
+        contact: ContactKind::Pcwf,
         torque_origin: None,
         length_scale: None,
         criterion: Criterion::W1,
@@ -63,7 +63,7 @@ fn unknown_names_quote_the_string_and_list_the_names() {
         e.to_string(),
         r#"criterion "W2" is not known; expected one of "w1", "wm""#
     );
-    let e = BatchContact::from_str("soft").unwrap_err();
+    let e = ContactKind::from_str("soft").unwrap_err();
     assert_eq!(
         e.to_string(),
         r#"contact "soft" is not known; expected one of "fpc", "pcwf", "sfcl", "sfce""#

@@ -134,7 +134,7 @@ fn batch_shape_and_indexed_errors() {
         tangents: None,
         mu: &[0.5],
         mu_s: &[0.0],
-        contact: BatchContact::Pcwf,
+        contact: ContactKind::Pcwf,
         torque_origin: None,
         length_scale: None,
         criterion: Criterion::W1,

@@ -3,12 +3,12 @@
 use super::object::ObjectGeometry;
 use super::score::stiffness_q;
 use super::sensitivity::{FrameSensitivity, objective_sensitivity};
-use crate::Result;
 use crate::mesh::ContactFrame;
 use crate::wrench::{
     ContactModel, Criterion, DistanceOptions, SpatialContact, SpatialGrasp, TorqueFrame,
     distance_exceeds, local_worst_direction,
 };
+use crate::{GraspqError, Result};
 use nalgebra::{Vector3, Vector6};
 
 /// What to optimise.
@@ -33,6 +33,73 @@ pub enum SearchCriterion {
     },
 }
 
+/// The measure a search optimises, by the name a user gives it: `"w1"` (`d(0, W_c^1)`, ZQ
+/// eq. 36), `"wm"` (`d(0, W_c^M)`, eq. 37) or `"q"` (LBR's `Q`, Definition 2; `"stiffness"` is
+/// accepted too). Completed into a [`SearchCriterion`] by [`Measure::criterion`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Minimise `d(0, W_c^1)` or `d(0, W_c^M)` in the invariant frame.
+    Distance(Criterion),
+    /// Maximise the stiffness quality `Q` of linear springs.
+    Stiffness,
+}
+
+impl Measure {
+    /// The names [`FromStr`](std::str::FromStr) accepts, as error messages list them.
+    pub const NAMES: [&'static str; 3] = ["w1", "wm", "q"];
+
+    /// `"w1"`, `"wm"` or `"q"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::Distance(c) => c.name(),
+            Measure::Stiffness => "q",
+        }
+    }
+
+    /// The criterion of this measure: distances in the invariant frame (ZQ eqs. 28–32); `Q`
+    /// with linear springs `kn`, `kt` on the object `object()` gives (called only for `Q`, which
+    /// needs the object's centre of mass and hull for `ρ_max`, LBR eq. 9).
+    pub fn criterion(
+        self,
+        kn: f64,
+        kt: f64,
+        object: impl FnOnce() -> Result<ObjectGeometry>,
+    ) -> Result<SearchCriterion> {
+        Ok(match self {
+            Measure::Distance(criterion) => SearchCriterion::Distance {
+                criterion,
+                frame: TorqueFrame::Invariant,
+            },
+            Measure::Stiffness => SearchCriterion::Stiffness {
+                kn,
+                kt,
+                object: object()?,
+            },
+        })
+    }
+}
+
+impl std::str::FromStr for Measure {
+    type Err = GraspqError;
+
+    /// `"w1"`, `"wm"`, `"q"` (or `"stiffness"`), in any ASCII case; anything else is an
+    /// [`GraspqError::UnknownName`] of item `criterion` quoting `s`.
+    fn from_str(s: &str) -> Result<Self> {
+        if s.eq_ignore_ascii_case("q") || s.eq_ignore_ascii_case("stiffness") {
+            return Ok(Measure::Stiffness);
+        }
+        s.parse::<Criterion>()
+            .map(Measure::Distance)
+            .map_err(|_| GraspqError::unknown_name("criterion", s, &Measure::NAMES))
+    }
+}
+
+impl std::fmt::Display for Measure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl SearchCriterion {
     /// `d(0, W_c^1)` in the invariant frame, the paper's choice.
     pub fn w1() -> Self {
@@ -46,6 +113,14 @@ impl SearchCriterion {
         SearchCriterion::Distance {
             criterion: Criterion::WM,
             frame: TorqueFrame::Invariant,
+        }
+    }
+
+    /// The measure this criterion optimises.
+    pub fn measure(&self) -> Measure {
+        match self {
+            SearchCriterion::Distance { criterion, .. } => Measure::Distance(*criterion),
+            SearchCriterion::Stiffness { .. } => Measure::Stiffness,
         }
     }
 }
@@ -152,4 +227,41 @@ pub fn evaluate_near(
         sensitivities: Some(sens),
         worst_direction: Some(v),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn measures_parse_by_name_and_need_the_object_only_for_q() {
+        for (name, m) in [
+            ("w1", Measure::Distance(Criterion::W1)),
+            ("WM", Measure::Distance(Criterion::WM)),
+            ("q", Measure::Stiffness),
+            ("Stiffness", Measure::Stiffness),
+        ] {
+            assert_eq!(name.parse::<Measure>(), Ok(m));
+            assert_eq!(m.to_string().parse::<Measure>(), Ok(m));
+        }
+        let e = "w3".parse::<Measure>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "criterion \"w3\" is not known; expected one of \"w1\", \"wm\", \"q\""
+        );
+        let no_object = || -> Result<ObjectGeometry> { panic!("a distance needs no object") };
+        let c = Measure::Distance(Criterion::WM)
+            .criterion(1.0, 1.0, no_object)
+            .unwrap();
+        assert_eq!(c, SearchCriterion::wm());
+        assert_eq!(c.measure(), Measure::Distance(Criterion::WM));
+        let missing = || {
+            Err(GraspqError::Empty {
+                item: "object".into(),
+                min: 1,
+            })
+        };
+        let e = Measure::Stiffness.criterion(1.0, 1.0, missing).unwrap_err();
+        assert_eq!(e.kind(), "Empty");
+    }
 }

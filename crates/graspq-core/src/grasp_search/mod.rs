@@ -20,7 +20,9 @@ pub mod sensitivity;
 pub mod zq_hammer;
 
 pub use batch::{score_batch, score_batch_checked};
-pub use criterion::{Evaluation, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds};
+pub use criterion::{
+    Evaluation, Measure, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds,
+};
 pub use mesh_search::optimize_on_mesh;
 pub use object::{ObjectGeometry, PRIMITIVE_RESOLUTION};
 pub use optimizer::{LocalMin, minimize_box, minimize_box_screened};

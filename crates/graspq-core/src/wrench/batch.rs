@@ -4,9 +4,10 @@
 //! `threads = Some(n)` runs on a rayon pool of `n` threads kept for the process (the global
 //! pool is untouched); `None` uses rayon's global pool (all cores).
 use super::aggregate::Criterion;
-use super::contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact};
+use super::contact::{ContactModel, PlanarContact, SpatialContact};
 use super::distance::DistanceOptions;
 use super::grasp_matrix::{PlanarGrasp, SpatialGrasp, TorqueFrame};
+use super::names::ContactKind;
 use super::support::Cone;
 use crate::control::Control;
 use crate::error::{GraspqError, Result};
@@ -15,59 +16,9 @@ use nalgebra::{Vector2, Vector3};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
-/// The contact model shared by every contact of a batch.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum BatchContact {
-    /// Frictionless (eq. 1).
-    Fpc,
-    /// Coulomb friction (eq. 2).
-    #[default]
-    Pcwf,
-    /// Soft finger, linear (eq. 3; spatial only).
-    Sfcl,
-    /// Soft finger, elliptic (eq. 4; spatial only).
-    Sfce,
-}
-
-impl BatchContact {
-    /// The name of the kind: `"fpc"`, `"pcwf"`, `"sfcl"` or `"sfce"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            BatchContact::Fpc => "fpc",
-            BatchContact::Pcwf => "pcwf",
-            BatchContact::Sfcl => "sfcl",
-            BatchContact::Sfce => "sfce",
-        }
-    }
-
-    /// The spatial contact model of this kind with friction `mu` and torsion limit `mu_s`
-    /// (`mu` is ignored for FPC, `mu_s` for FPC and PCwF).
-    pub fn spatial_model(self, mu: f64, mu_s: f64) -> ContactModel {
-        match self {
-            BatchContact::Fpc => ContactModel::Fpc,
-            BatchContact::Pcwf => ContactModel::Pcwf { mu },
-            BatchContact::Sfcl => ContactModel::Sfcl { mu, mu_s },
-            BatchContact::Sfce => ContactModel::Sfce { mu, mu_s },
-        }
-    }
-}
-
-impl std::str::FromStr for BatchContact {
-    type Err = GraspqError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "fpc" => Ok(BatchContact::Fpc),
-            "pcwf" => Ok(BatchContact::Pcwf),
-            "sfcl" => Ok(BatchContact::Sfcl),
-            "sfce" => Ok(BatchContact::Sfce),
-            _ => Err(GraspqError::unknown_name(
-                "contact",
-                s,
-                &["fpc", "pcwf", "sfcl", "sfce"],
-            )),
-        }
-    }
-}
+/// The old name of [`ContactKind`] (the kind of contact model shared by a batch).
+#[deprecated(since = "0.1.0", note = "renamed ContactKind (wrench::names)")]
+pub type BatchContact = ContactKind;
 
 /// A batch of grasps with `contacts` contacts each (flat row-major arrays).
 #[derive(Debug, Clone, Copy)]
@@ -88,8 +39,8 @@ pub struct BatchSpec<'a> {
     pub mu: &'a [f64],
     /// `μ_s` for soft fingers, broadcast like `mu` (ignored otherwise).
     pub mu_s: &'a [f64],
-    /// Contact model.
-    pub contact: BatchContact,
+    /// Contact model (its coefficients are `mu` and `mu_s`).
+    pub contact: ContactKind,
     /// Classic form torque origin (`dim` values); `None` with `length_scale = None` = invariant.
     pub torque_origin: Option<&'a [f64]>,
     /// Classic form length scale `L`.
@@ -269,16 +220,12 @@ pub fn distance_batch_with(
         shape("torque_origin", o.len(), dim, format!("({dim},)"))?;
     }
     check_frame(spec.torque_origin, spec.length_scale)?;
-    if dim == 2 && matches!(spec.contact, BatchContact::Sfcl | BatchContact::Sfce) {
-        return Err(GraspqError::UnknownName {
-            item: "contact".into(),
-            got: spec.contact.name().into(),
-            expected: "\"fpc\", \"pcwf\" (planar grasps have no soft fingers)".into(),
-        });
+    if dim == 2 {
+        spec.contact.planar_model(0.0)?;
     }
     let mu = broadcast("mu", spec.mu, b, m)?;
-    let soft = matches!(spec.contact, BatchContact::Sfcl | BatchContact::Sfce);
-    if spec.contact != BatchContact::Fpc {
+    let soft = spec.contact.needs_mu_s();
+    if spec.contact.needs_mu() {
         check_coefficients("mu", spec.mu, b, m)?;
     }
     let mu_s = if soft {
@@ -314,10 +261,7 @@ pub fn distance_batch_with(
             for i in 0..m {
                 let p = Vector2::from_column_slice(at(spec.points, i, 2));
                 let nn = Vector2::from_column_slice(at(spec.normals, i, 2));
-                let model = match spec.contact {
-                    BatchContact::Fpc => PlanarModel::Fpc,
-                    _ => PlanarModel::Pcwf { mu: mu(g, i) },
-                };
+                let model = spec.contact.planar_model(mu(g, i))?;
                 cs.push(PlanarContact::new_indexed(i, p, nn, model)?);
             }
             let frame = TorqueFrame::from_options(spec.torque_origin, spec.length_scale);

@@ -6,6 +6,8 @@
 //! * [`aggregate`] — `W_c^1` (eq. 38) and `W_c^M` (eqs. 39–40, `O(m)` and by enumeration).
 //! * [`nearest_point`], [`inscribed_radius`], [`distance`] — the certified global maximiser.
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
+//! * [`names`] — the names of contact kinds, criteria and cones (`FromStr`/`Display`).
+//! * [`zq_cuboid`] — ZQ Example 1's cuboid grasp.
 pub mod active_set;
 pub mod aggregate;
 pub mod batch;
@@ -19,6 +21,7 @@ mod initial_simplex;
 mod inner_hull;
 pub mod inscribed_radius;
 pub mod linalg;
+pub mod names;
 pub mod nearest_point;
 pub mod polish;
 pub mod ray_exit;
@@ -27,7 +30,9 @@ pub mod support;
 pub use aggregate::{
     Criterion, MAX_ENUMERATION_CONTACTS, WrenchSet, objective, q_w1, q_wm, q_wm_enumerated,
 };
-pub use batch::{BatchContact, BatchSpec, check_threads, distance_batch, distance_batch_with};
+#[allow(deprecated)]
+pub use batch::BatchContact;
+pub use batch::{BatchSpec, check_threads, distance_batch, distance_batch_with};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
 pub use distance::{
@@ -35,3 +40,4 @@ pub use distance::{
 };
 pub use grasp_matrix::{ContactColumns, MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use support::{Cone, contact_q, contact_support, linearised_generators};
+pub use names::ContactKind;
