@@ -2,7 +2,10 @@
 //! precision), and Example 3's graphical rule checked against the convex solve — including a
 //! triangle where the rule is not optimal (DESIGN.md, "Where the papers are loose").
 use graspq::fixture::three::min_rho2_exact;
-use graspq::fixture::{CombinationStatus, FingerCount, FixtureOptions, optimal_fixture};
+use graspq::fixture::{
+    CombinationStatus, FingerCount, FixtureOptions, lbr_example2_polygon,
+    lbr_example4_quadrilateral, optimal_fixture,
+};
 use graspq::geometry::Polygon;
 use graspq::stiffness::Limiting;
 use nalgebra::{Point2, Vector2};
@@ -23,27 +26,8 @@ fn near(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
 }
 
-/// Example 2's polygon: its convex hull is the regular hexagon of side `b` centred at the origin
-/// (vertices at 60°, 120°, …); edges 0, 4, 6 are three alternate hexagon edges, in full; edges 1
-/// and 9 are the quarter-length pieces of two other hexagon edges next to the top vertices, and
-/// edge 5 is the bottom hexagon edge. Notches (edges 2–3, 7–8) cut the rest of those two edges
-/// away, so the strip region of the triplet (1, 5, 9) excludes the centre: its apex is
-/// `(0, √3 b/6)`, at distance `√3 b/6` from the geometric centre, as in the paper.
 fn example2_polygon(b: f64) -> Polygon {
-    let s3 = 3f64.sqrt();
-    let v = [
-        [0.5, s3 / 2.0],
-        [-0.5, s3 / 2.0],
-        [-0.625, 3.0 * s3 / 8.0],
-        [-0.375, s3 / 8.0],
-        [-1.0, 0.0],
-        [-0.5, -s3 / 2.0],
-        [0.5, -s3 / 2.0],
-        [1.0, 0.0],
-        [0.375, s3 / 8.0],
-        [0.625, 3.0 * s3 / 8.0],
-    ];
-    poly(&v.map(|p| [b * p[0], b * p[1]]))
+    lbr_example2_polygon(b).unwrap()
 }
 
 #[test]
@@ -185,12 +169,7 @@ fn example4_quadrilateral() {
     // is scale-free, so they hold for every b and f_T: check b = 1 and 2.5, f_T = 1 and 7, and
     // that Q scales with k.
     for (b, f_t, k) in [(1.0, 1.0, 1.0), (2.5, 7.0, 1.0), (1.0, 1.0, 3.0)] {
-        let p = poly(&[
-            [0.0, 0.0],
-            [b, 0.0],
-            [0.7 * b, 0.6 * b],
-            [0.15 * b, 0.45 * b],
-        ]);
+        let p = lbr_example4_quadrilateral(b).unwrap();
         let f = optimal_fixture(&p, &opts(FingerCount::Four, k, f_t)).unwrap();
         let g = f.grasp().unwrap();
         assert_eq!(format!("{:.3}", g.sigma[0] / k), "1.684");

@@ -3,46 +3,18 @@
 //! distance `λa` from `A`; `A` is opposite `CD`, `x ∥ CD`, origin at the centre. The object's
 //! vertices are the pentagon's five vertices.
 use graspq::stiffness::{
-    Limiting, PlanarQuality, PlanarStiffness, planar_quality, planar_spring_stiffness,
+    LBR_EXAMPLE1_PAPER_Q, LBR_EXAMPLE1_PAPER_Q_ACD, Limiting, PlanarQuality, PlanarStiffness,
+    lbr_example1_stiffness, lbr_example1_vertex_fingers, lbr_pentagon, planar_quality,
+    planar_spring_stiffness,
 };
-use nalgebra::{Point2, Vector2};
-use std::f64::consts::PI;
-
-/// Vertices A, B, C, D, E (clockwise from the top) of the regular pentagon of edge `a`.
-fn pentagon(a: f64) -> Vec<Point2<f64>> {
-    let r = a / (2.0 * (PI / 5.0).sin());
-    (0..5)
-        .map(|i| {
-            let t = PI / 2.0 - 2.0 * PI / 5.0 * i as f64;
-            Point2::new(r * t.cos(), r * t.sin())
-        })
-        .collect()
-}
-
-/// Inward unit normal of the clockwise edge `p → q`.
-fn inward(p: &Point2<f64>, q: &Point2<f64>) -> Vector2<f64> {
-    Vector2::new(q.y - p.y, p.x - q.x).normalize()
-}
-
-fn lerp(p: &Point2<f64>, q: &Point2<f64>, t: f64) -> Point2<f64> {
-    Point2::from(p.coords + (q.coords - p.coords) * t)
-}
 
 fn grasp_k(a: f64, k: f64, lambda: f64) -> nalgebra::Matrix3<f64> {
-    let v = pentagon(a);
-    let (pa, pb, pc, pd, pe) = (v[0], v[1], v[2], v[3], v[4]);
-    let fingers = [
-        lerp(&pc, &pd, 0.5),
-        lerp(&pa, &pb, lambda),
-        lerp(&pa, &pe, lambda),
-    ];
-    let normals = [inward(&pc, &pd), inward(&pa, &pb), inward(&pe, &pa)];
-    planar_spring_stiffness(&fingers, &normals, &[k], &[k]).unwrap()
+    lbr_example1_stiffness(a, k, lambda).unwrap()
 }
 
 fn quality(a: f64, k: f64, lambda: f64) -> PlanarQuality {
     let kk = PlanarStiffness::new(grasp_k(a, k, lambda)).unwrap();
-    planar_quality(&kk, &pentagon(a)).unwrap()
+    planar_quality(&kk, &lbr_pentagon(a)).unwrap()
 }
 
 fn round2(x: f64) -> String {
@@ -53,7 +25,12 @@ fn round2(x: f64) -> String {
 fn q_at_lambda_one_is_2_34k() {
     for (a, k) in [(1.0, 1.0), (0.05, 2.0e4), (3.0, 0.5)] {
         let q = quality(a, k, 1.0);
-        assert_eq!(round2(q.q / k), "2.34", "a = {a}, k = {k}: Q = {}", q.q);
+        assert_eq!(
+            round2(q.q / k),
+            round2(LBR_EXAMPLE1_PAPER_Q),
+            "a = {a}, k = {k}: Q = {}",
+            q.q
+        );
         assert_eq!(q.limiting, Limiting::Rotational);
         assert_eq!(q.farthest_vertex, 0, "vertex A sets ρ_max at λ = 1");
         assert!(
@@ -64,13 +41,14 @@ fn q_at_lambda_one_is_2_34k() {
 
 #[test]
 fn mirtich_canny_fingers_at_a_c_d_give_1_98k_18_percent_less() {
-    let v = pentagon(1.0);
     // Fingers at the vertices A, C, D with normals towards the centre (pairwise 120°).
-    let fingers = [v[0], v[2], v[3]];
-    let normals = fingers.map(|p| -p.coords.normalize());
+    let (fingers, normals) = lbr_example1_vertex_fingers(1.0);
+    for (p, n) in fingers.iter().zip(&normals) {
+        assert!((p.coords.normalize() + n).norm() < 1e-15);
+    }
     let k = planar_spring_stiffness(&fingers, &normals, &[1.0], &[1.0]).unwrap();
-    let q_acd = planar_quality(&PlanarStiffness::new(k).unwrap(), &v).unwrap();
-    assert_eq!(round2(q_acd.q), "1.98");
+    let q_acd = planar_quality(&PlanarStiffness::new(k).unwrap(), &lbr_pentagon(1.0)).unwrap();
+    assert_eq!(round2(q_acd.q), round2(LBR_EXAMPLE1_PAPER_Q_ACD));
     let q_best = quality(1.0, 1.0, 1.0).q;
     let gain = q_best / q_acd.q - 1.0;
     assert_eq!(format!("{:.0}", gain * 100.0), "18", "gain {gain}");
@@ -158,6 +136,6 @@ fn matrix_matches_the_papers_rounded_entries() {
     assert!((kh[(0, 2)] - 0.5 * (k0[(0, 2)] + k1[(0, 2)])).abs() < 1e-12);
     // The rounded matrix gives Q close to, but not exactly, the exact value (DESIGN.md errata).
     let rounded = nalgebra::Matrix3::new(3.0, 0.0, 0.17, 0.0, 3.0, 0.0, 0.17, 0.0, 1.92);
-    let qr = planar_quality(&PlanarStiffness::new(rounded).unwrap(), &pentagon(1.0)).unwrap();
+    let qr = planar_quality(&PlanarStiffness::new(rounded).unwrap(), &lbr_pentagon(1.0)).unwrap();
     assert!((qr.q - quality(1.0, 1.0, 1.0).q).abs() < 0.02);
 }

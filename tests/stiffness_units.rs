@@ -4,14 +4,15 @@
 //! example is checked against the unscaled answer to `1e−9` relative, at scales where the answer
 //! is representable, and answers that are not representable are clear errors.
 use graspq::geometry::PlanarFrameChange;
-use graspq::stiffness::{HertzBody, three_finger_polygon_stiffness};
+use graspq::stiffness::{
+    HertzBody, lbr_example1_stiffness, lbr_pentagon, three_finger_polygon_stiffness,
+};
 use graspq::stiffness::{
     PlanarStiffness, SpatialStiffness, hertz_contact, planar_max_deflection, planar_principal,
-    planar_quality, planar_spring_stiffness, spatial_max_deflection, spatial_principal,
-    spatial_quality, spatial_spring_stiffness,
+    planar_quality, spatial_max_deflection, spatial_principal, spatial_quality,
+    spatial_spring_stiffness,
 };
 use nalgebra::{Matrix3, Matrix6, Point2, Point3, Vector2, Vector3};
-use std::f64::consts::PI;
 
 fn rel_close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * a.abs().max(b.abs())
@@ -24,22 +25,8 @@ fn assert_rel(a: f64, b: f64, what: &str) {
 
 /// LBR Example 1 at λ = 1 (regular pentagon of edge 1, k_n = k_t = 1) and its vertices.
 fn example1() -> (Matrix3<f64>, Vec<Point2<f64>>) {
-    let r = 0.5 / (PI / 5.0).sin();
-    let v: Vec<Point2<f64>> = (0..5)
-        .map(|i| {
-            let t = PI / 2.0 - 2.0 * PI / 5.0 * i as f64;
-            Point2::new(r * t.cos(), r * t.sin())
-        })
-        .collect();
-    let inward = |p: &Point2<f64>, q: &Point2<f64>| Vector2::new(q.y - p.y, p.x - q.x).normalize();
-    let mid = Point2::from((v[2].coords + v[3].coords) / 2.0);
-    let normals = [
-        inward(&v[2], &v[3]),
-        inward(&v[0], &v[1]),
-        inward(&v[4], &v[0]),
-    ];
-    let k = planar_spring_stiffness(&[mid, v[1], v[4]], &normals, &[1.0], &[1.0]).unwrap();
-    (k, v)
+    let k = lbr_example1_stiffness(1.0, 1.0, 1.0).unwrap();
+    (k, lbr_pentagon(1.0).to_vec())
 }
 
 /// A frictional spatial grasp of a box (four contacts) and the box's vertices.

@@ -7,24 +7,10 @@
 //! distinct sums.
 #![allow(clippy::needless_range_loop)] // grid and fixed-size index loops read like the maths
 use graspq::wrench::*;
-use nalgebra::Vector3;
 
+/// The paper's grasp at `(s1, s2)`, first tangents along the long axis (see the README for why).
 fn grasp(s1: f64, s2: f64) -> SpatialGrasp {
-    let mu = 0.2;
-    let x = Vector3::x(); // first tangent along the long axis (see the README for why)
-    let c = |p: Vector3<f64>, n: Vector3<f64>| {
-        SpatialContact::new(p, n, ContactModel::Pcwf { mu }, Some(x)).unwrap()
-    };
-    SpatialGrasp::new(
-        vec![
-            c(Vector3::new(s1, 15.0, 0.0), Vector3::new(0.0, -1.0, 0.0)),
-            c(Vector3::new(s1, -15.0, 0.0), Vector3::new(0.0, 1.0, 0.0)),
-            c(Vector3::new(-s2, 0.0, 15.0), Vector3::new(0.0, 0.0, -1.0)),
-            c(Vector3::new(-s2, 0.0, -15.0), Vector3::new(0.0, 0.0, 1.0)),
-        ],
-        TorqueFrame::Invariant,
-    )
-    .unwrap()
+    zq_cuboid_grasp(s1, s2, CuboidTangents::Axis).unwrap()
 }
 
 #[test]

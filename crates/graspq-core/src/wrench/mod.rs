@@ -26,6 +26,7 @@ pub mod nearest_point;
 pub mod polish;
 pub mod ray_exit;
 pub mod support;
+pub mod zq_cuboid;
 
 pub use aggregate::{
     Criterion, MAX_ENUMERATION_CONTACTS, WrenchSet, objective, q_w1, q_wm, q_wm_enumerated,
@@ -39,5 +40,6 @@ pub use distance::{
     Distance, DistanceOptions, distance_exceeds, distance_of, local_worst_direction,
 };
 pub use grasp_matrix::{ContactColumns, MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
-pub use support::{Cone, contact_q, contact_support, linearised_generators};
 pub use names::ContactKind;
+pub use support::{Cone, contact_q, contact_support, linearised_generators};
+pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};
