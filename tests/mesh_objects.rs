@@ -3,7 +3,7 @@
 //! test per input error.
 use graspq::GraspqError;
 use graspq::mesh::{Cuboid, Cylinder, Ellipsoid, Mesh, Primitive, Sphere, Surface};
-use nalgebra::{Point3, Rotation3, Vector3};
+use nalgebra::{Point3, Rotation3, Vector2, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
@@ -188,7 +188,7 @@ fn ray_casting_finds_the_approach_contact() {
 
 #[test]
 fn antipodal_pairs_lie_in_both_friction_cones() {
-    let m = Cylinder::new(Point3::origin(), (8.0, 10.0), (0.0, 120.0))
+    let m = Cylinder::new(Point3::origin(), Vector2::new(8.0, 10.0), (0.0, 120.0))
         .unwrap()
         .to_mesh(16)
         .unwrap();
@@ -248,9 +248,13 @@ fn primitive_frames_are_orthonormal_and_gradients_match_finite_differences() {
     let e = Ellipsoid::new(Point3::new(1.0, 2.0, 3.0), Vector3::new(20.0, 20.0, 50.0))
         .unwrap()
         .rotated(rot);
-    let c = Cylinder::new(Point3::new(0.0, 0.0, 0.0), (8.0, 10.0), (40.0, 120.0))
-        .unwrap()
-        .rotated(rot);
+    let c = Cylinder::new(
+        Point3::new(0.0, 0.0, 0.0),
+        Vector2::new(8.0, 10.0),
+        (40.0, 120.0),
+    )
+    .unwrap()
+    .rotated(rot);
     let s = Sphere::new(Point3::new(0.0, 0.0, -68.0), 100.0).unwrap();
     let b = unit_box().rotated(rot);
     for (a, bb) in [(0.3, 1.2), (-1.2, 4.0), (23.0 * PI / 50.0, 0.0), (1.4, 2.5)] {
@@ -276,7 +280,7 @@ fn zq_example2_contact_frames_are_inward() {
     let a = 23.0 * PI / 50.0;
     assert!((f.r - Point3::new(100.0 * a.cos(), 0.0, 100.0 * a.sin() - 68.0)).norm() < 1e-12);
     assert!((f.n + Vector3::new(a.cos(), 0.0, a.sin())).norm() < 1e-12);
-    let s4 = Cylinder::new(Point3::origin(), (8.0, 10.0), (40.0, 120.0)).unwrap();
+    let s4 = Cylinder::new(Point3::origin(), Vector2::new(8.0, 10.0), (40.0, 120.0)).unwrap();
     let f = s4.contact(&[80.0, 0.0]).unwrap();
     assert!((f.r - Point3::new(8.0, 80.0, 0.0)).norm() < 1e-12);
     assert!((f.n - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
@@ -453,7 +457,7 @@ fn bad_primitive_parameters_get_clear_errors() {
         "NonFinite"
     );
     assert_eq!(
-        Cylinder::new(Point3::origin(), (1.0, 1.0), (5.0, 5.0))
+        Cylinder::new(Point3::origin(), Vector2::new(1.0, 1.0), (5.0, 5.0))
             .unwrap_err()
             .kind(),
         "OutOfRange"

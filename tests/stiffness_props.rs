@@ -124,7 +124,7 @@ proptest! {
         let vb: Vec<Point3<f64>> = v.iter().map(|p| t.map_point(p)).collect();
         let a = spatial_quality(&k, &v).unwrap();
         let b = spatial_quality(&k.transform(&t), &vb).unwrap();
-        let min = |m: [f64; 3]| m.iter().copied().fold(f64::INFINITY, f64::min);
+        let min = |m: Vector3<f64>| m.min();
         prop_assert!(rel_close(min(a.mu_eq), min(b.mu_eq), 1e-9), "{:?} {:?}", a.mu_eq, b.mu_eq);
         prop_assert!(rel_close(a.q, b.q, 1e-9));
     }

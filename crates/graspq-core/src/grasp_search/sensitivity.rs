@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::mesh::ContactFrame;
 use crate::wrench::grasp_matrix::frame_scales;
 use crate::wrench::{ContactModel, Criterion, TorqueFrame};
-use nalgebra::{SVector, Vector3};
+use nalgebra::{SVector, Vector3, Vector4};
 
 /// `∂d/∂r_j`, `∂d/∂n_j`, `∂d/∂o_j`, `∂d/∂t_j` of one contact (the frame's vectors treated as
 /// independent; combine with a [`FrameGradient`](crate::mesh::FrameGradient) for parameters).
@@ -27,7 +27,13 @@ pub struct FrameSensitivity {
 /// The minimising force coefficients `f* = ∂q_{U_i}/∂d_i` of eqs. 42–45 (min form) and the
 /// value `q_{W_i}`: FPC `(1)`; PCwF `(1, −μ d2/τ, −μ d3/τ)`; SFCl the rim or spin tip,
 /// whichever term of the `max` of eq. 44 is active; SFCe `(1, −μ²d2/e, −μ²d3/e, −μ_s²d4/e)`.
-pub fn contact_forces(model: ContactModel, d: [f64; 4]) -> (f64, [f64; 4]) {
+pub fn contact_forces(model: ContactModel, d: Vector4<f64>) -> (f64, Vector4<f64>) {
+    let (q, f) = forces_of(model, d.into());
+    (q, f.into())
+}
+
+/// [`contact_forces`] on plain arrays (the hot path of [`objective_sensitivity`]).
+fn forces_of(model: ContactModel, d: [f64; 4]) -> (f64, [f64; 4]) {
     let [d1, d2, d3, d4] = d;
     let tau = (d2 * d2 + d3 * d3).sqrt();
     let rim = |mu: f64| {
@@ -90,7 +96,7 @@ pub fn objective_sensitivity(
         let p = f.r.coords - origin;
         let d = |v: &Vector3<f64>| kappa * uf.dot(v) + ut.dot(&p.cross(v)) / l;
         let di = [d(&f.n), d(&f.o), d(&f.t), ut.dot(&f.n)];
-        let (qi, fs) = contact_forces(*model, di);
+        let (qi, fs) = forces_of(*model, di);
         q.push(qi);
         forces.push(fs);
     }

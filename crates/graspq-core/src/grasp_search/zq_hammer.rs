@@ -11,7 +11,7 @@
 use crate::grasp_search::ParamContact;
 use crate::mesh::{Cylinder, Ellipsoid, Primitive, Sphere};
 use crate::wrench::ContactModel;
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Point3, Vector2, Vector3};
 use std::f64::consts::PI;
 
 /// The paper's best `d(0, W_c^1)` for the hammer (ZQ section 5).
@@ -26,7 +26,7 @@ pub fn zq_hammer() -> Vec<ParamContact> {
     let s2 = Sphere::new(Point3::new(0.0, 0.0, 68.0), 100.0).expect("constant, valid sphere");
     let s3 = Ellipsoid::new(Point3::origin(), Vector3::new(20.0, 20.0, 50.0))
         .expect("constant, valid ellipsoid");
-    let s4 = Cylinder::new(Point3::origin(), (8.0, 10.0), (40.0, 120.0))
+    let s4 = Cylinder::new(Point3::origin(), Vector2::new(8.0, 10.0), (40.0, 120.0))
         .expect("constant, valid cylinder");
     let soft = ContactModel::Sfcl { mu: 0.2, mu_s: 0.4 };
     let fixed = |a: f64, b: f64| vec![(a, a), (b, b)];

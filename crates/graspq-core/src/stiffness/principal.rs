@@ -15,7 +15,7 @@ use crate::error::{GraspqError, Result};
 use crate::stiffness::eigen::{normalise_sign3, sym2, sym3};
 use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
 use crate::stiffness::units::{StiffnessUnits, finite};
-use nalgebra::{Matrix3, Point2, Point3, Vector2, Vector3};
+use nalgebra::{Matrix3, Point2, Point3, SVector, Vector1, Vector2, Vector3};
 use std::f64::consts::SQRT_2;
 
 /// Semi-axis lengths of the frame-invariant sections and projections of the unit-energy level
@@ -23,19 +23,19 @@ use std::f64::consts::SQRT_2;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnergySemiAxes<const NT: usize, const NR: usize> {
     /// `S ∩ {ω = 0}`: `√(2/σ_i)`.
-    pub twist_translation: [f64; NT],
+    pub twist_translation: SVector<f64, NT>,
     /// The projection of `S` onto `{v = 0}`: `√(2/μ_i)`.
-    pub twist_rotation: [f64; NR],
+    pub twist_rotation: SVector<f64, NR>,
     /// The projection of `T` onto `{τ = 0}`: `√(2σ_i)`.
-    pub wrench_force: [f64; NT],
+    pub wrench_force: SVector<f64, NT>,
     /// `T ∩ {f = 0}`: `√(2μ_i)`. (The paper's text prints `√(2/μ_i)` here; its general formula
     /// `(μ_i (2 − fᵀK11⁻¹f))^{1/2}` and Fig. 2 give `√(2μ_i)`, which is what `C22 = K_V⁻¹` implies.)
-    pub wrench_torque: [f64; NR],
+    pub wrench_torque: SVector<f64, NR>,
 }
 
 fn semi_axes<const NT: usize, const NR: usize>(
-    sigma: &[f64; NT],
-    mu: &[f64; NR],
+    sigma: &SVector<f64, NT>,
+    mu: &SVector<f64, NR>,
 ) -> EnergySemiAxes<NT, NR> {
     // √2/√x and √2·√x: finite for every finite x > 0 (2/x and 2x may overflow).
     let (inv, dir) = (|x: f64| SQRT_2 / x.sqrt(), |x: f64| SQRT_2 * x.sqrt());
@@ -59,7 +59,7 @@ fn block_not_pd(item: &str, value: f64) -> GraspqError {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanarPrincipal {
     /// Principal translational stiffnesses `σ1 ≤ σ2` (eigenvalues of `K11`).
-    pub sigma: [f64; 2],
+    pub sigma: Vector2<f64>,
     /// Unit eigenvectors of `K11` (the force directions of pure translations), same order.
     pub sigma_directions: [Vector2<f64>; 2],
     /// The principal rotational stiffness `μ = K22 − K12ᵀ K11⁻¹ K12`.
@@ -74,7 +74,7 @@ pub struct PlanarPrincipal {
 impl PlanarPrincipal {
     /// The energy-ellipsoid semi-axes of LBR section III-C.
     pub fn energy_semi_axes(&self) -> EnergySemiAxes<2, 1> {
-        semi_axes(&self.sigma, &[self.mu])
+        semi_axes(&self.sigma, &Vector1::new(self.mu))
     }
 }
 
@@ -129,7 +129,7 @@ pub fn planar_principal(k: &PlanarStiffness) -> Result<PlanarPrincipal> {
         [u.length(c.x.x), u.length(c.x.y)],
     )?;
     Ok(PlanarPrincipal {
-        sigma: [s1, s2],
+        sigma: Vector2::new(s1, s2),
         sigma_directions: c.sigma_directions,
         mu,
         v: -Vector2::new(x, y),
@@ -142,16 +142,16 @@ pub fn planar_principal(k: &PlanarStiffness) -> Result<PlanarPrincipal> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpatialPrincipal {
     /// Principal translational stiffnesses `σ1 ≤ σ2 ≤ σ3` (eigenvalues of `K11`).
-    pub sigma: [f64; 3],
+    pub sigma: Vector3<f64>,
     /// Unit eigenvectors `f_i` of `K11`, same order.
     pub sigma_directions: [Vector3<f64>; 3],
     /// Points on the axes of the translational screws: the wrench `w_i = (f_i, K12ᵀK11⁻¹ f_i) ∈ W`
     /// (eq. 6) acts along the line through `f_i × τ_i` and produces the pure translation `f_i/σ_i`.
     pub translation_axis_point: [Point3<f64>; 3],
     /// Pitches `f_i · τ_i` of those wrenches.
-    pub translation_pitch: [f64; 3],
+    pub translation_pitch: Vector3<f64>,
     /// Principal rotational stiffnesses `μ1 ≤ μ2 ≤ μ3` (eigenvalues of `K_V`).
-    pub mu: [f64; 3],
+    pub mu: Vector3<f64>,
     /// Unit eigenvectors `ω_i` of `K_V`, same order. For a repeated `μ` any orthonormal basis
     /// of the eigenspace is returned here; [`crate::stiffness::spatial_quality`] picks the
     /// worst-case one.
@@ -159,7 +159,7 @@ pub struct SpatialPrincipal {
     /// `v_i = −K11⁻¹ K12 ω_i`: the twist `(v_i, ω_i) ∈ V` produces the pure torque `μ_i ω_i`.
     pub v: [Vector3<f64>; 3],
     /// Pitches `v_i · ω_i` of the rotational screws (lengths).
-    pub pitch: [f64; 3],
+    pub pitch: Vector3<f64>,
     /// The point `ω_i × v_i` of each rotational screw axis closest to the origin.
     pub axis_point: [Point3<f64>; 3],
 }
@@ -238,18 +238,20 @@ pub fn spatial_principal(k: &SpatialStiffness) -> Result<SpatialPrincipal> {
             "K",
             "principal stiffness",
             core.sigma.map(|s| u.stiffness(s)),
-        )?,
+        )?
+        .into(),
         sigma_directions: core.sigma_directions.map(normalise_sign3),
         translation_axis_point,
-        translation_pitch,
+        translation_pitch: translation_pitch.into(),
         mu: finite(
             "K",
             "principal rotational stiffness",
             mu.map(|m| u.rotational(m)),
-        )?,
+        )?
+        .into(),
         omega,
         v,
-        pitch,
+        pitch: pitch.into(),
         axis_point,
     })
 }
@@ -288,7 +290,7 @@ mod tests {
         m.fixed_view_mut::<3, 3>(3, 3)
             .copy_from(&Matrix3::from_diagonal(&Vector3::new(6.0, 5.0, 4.0)));
         let p = spatial_principal(&SpatialStiffness::new(m).unwrap()).unwrap();
-        assert_eq!(p.sigma, [1.0, 2.0, 3.0]);
+        assert_eq!(p.sigma, Vector3::new(1.0, 2.0, 3.0));
         assert!((p.mu[0] - 4.0).abs() < 1e-14 && (p.mu[2] - 6.0).abs() < 1e-14);
         assert!((p.omega[0] - Vector3::z()).norm() < 1e-14);
         for i in 0..3 {

@@ -34,7 +34,7 @@ use crate::stiffness::eigen::{normalise_sign3, sym2, sym3};
 use crate::stiffness::matrix::{PlanarStiffness, SpatialStiffness};
 use crate::stiffness::principal::{planar_core, spatial_core};
 use crate::stiffness::units::{finite, unrepresentable};
-use nalgebra::{Matrix2, Matrix3, Point2, Point3, Vector3};
+use nalgebra::{Matrix2, Matrix3, Point2, Point3, Vector2, Vector3};
 
 /// Two rotational stiffnesses closer than this fraction of the largest count as repeated.
 pub const REPEATED_TOLERANCE: f64 = 1e-8;
@@ -64,7 +64,7 @@ pub struct PlanarQuality {
     /// `Q = min(σ1, σ2, μ_eq)`.
     pub q: f64,
     /// Principal translational stiffnesses, ascending.
-    pub sigma: [f64; 2],
+    pub sigma: Vector2<f64>,
     /// Principal rotational stiffness.
     pub mu: f64,
     /// Equivalent rotational stiffness `μ / ρ_max²` (eq. 8).
@@ -156,7 +156,7 @@ pub fn planar_quality(k: &PlanarStiffness, vertices: &[Point2<f64>]) -> Result<P
     let [rho_max] = finite("vertices", "ρ_max", [ldexp(rho2.sqrt(), g)])?;
     Ok(PlanarQuality {
         q,
-        sigma: [s1, s2],
+        sigma: Vector2::new(s1, s2),
         mu,
         mu_eq,
         rho_max,
@@ -172,15 +172,15 @@ pub struct SpatialQuality {
     /// `Q = min(σ_min, μ_eq,min)`.
     pub q: f64,
     /// Principal translational stiffnesses, ascending.
-    pub sigma: [f64; 3],
+    pub sigma: Vector3<f64>,
     /// Principal rotational stiffnesses, ascending.
-    pub mu: [f64; 3],
+    pub mu: Vector3<f64>,
     /// Equivalent rotational stiffnesses `μ_i / (ρ_max,i² + pitch_i²)` (eq. 9), same order as `mu`.
-    pub mu_eq: [f64; 3],
+    pub mu_eq: Vector3<f64>,
     /// Greatest distance from each rotational screw axis to a vertex.
-    pub rho_max: [f64; 3],
+    pub rho_max: Vector3<f64>,
     /// Pitches `v_i·ω_i` of the rotational screws.
-    pub pitch: [f64; 3],
+    pub pitch: Vector3<f64>,
     /// The point `ω_i × v_i` of each rotational screw axis.
     pub axis_point: [Point3<f64>; 3],
     /// Unit directions `ω_i` of the rotational screws (worst case within repeated eigenspaces).
@@ -328,11 +328,11 @@ pub fn spatial_quality(k: &SpatialStiffness, vertices: &[Point3<f64>]) -> Result
     let (q, limiting) = limiting(sigma[0], mu_eq_min);
     Ok(SpatialQuality {
         q,
-        sigma,
-        mu,
-        mu_eq,
-        rho_max,
-        pitch,
+        sigma: sigma.into(),
+        mu: mu.into(),
+        mu_eq: mu_eq.into(),
+        rho_max: rho_max.into(),
+        pitch: pitch.into(),
         axis_point,
         omega,
         limiting,

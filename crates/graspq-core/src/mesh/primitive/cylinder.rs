@@ -5,7 +5,7 @@ use super::surface::{Surface, check_params, check_point, check_positive, d_norma
 use crate::mesh::frame::{ContactFrame, FrameGradient};
 use crate::mesh::triangle_mesh::Mesh;
 use crate::{GraspqError, Result};
-use nalgebra::{Point3, Rotation3, Vector3};
+use nalgebra::{Point3, Rotation3, Vector2, Vector3};
 use std::f64::consts::TAU;
 
 /// The lateral surface of a cylinder with elliptic cross-section (semi-axes `a` along local x,
@@ -14,8 +14,8 @@ use std::f64::consts::TAU;
 pub struct Cylinder {
     /// Origin of the local frame (on the axis, at `y = 0`).
     pub center: Point3<f64>,
-    /// Cross-section semi-axes `(a, b)`; equal for a circular cylinder.
-    pub radii: (f64, f64),
+    /// Cross-section semi-axes `(a, b)` along local x and z; equal for a circular cylinder.
+    pub radii: Vector2<f64>,
     /// Axial extent `(y_min, y_max)` in the local frame.
     pub y_range: (f64, f64),
     /// Orientation of the local axes.
@@ -25,9 +25,9 @@ pub struct Cylinder {
 impl Cylinder {
     /// A cylinder along the local `y` axis. Errors unless radii are finite and positive and
     /// `y_min < y_max`.
-    pub fn new(center: Point3<f64>, radii: (f64, f64), y_range: (f64, f64)) -> Result<Self> {
+    pub fn new(center: Point3<f64>, radii: Vector2<f64>, y_range: (f64, f64)) -> Result<Self> {
         check_point("center", &center)?;
-        check_positive("radii", &[radii.0, radii.1])?;
+        check_positive("radii", radii.as_slice())?;
         for (i, y) in [y_range.0, y_range.1].into_iter().enumerate() {
             if !y.is_finite() {
                 return Err(GraspqError::NonFinite {
@@ -70,7 +70,7 @@ impl Surface for Cylinder {
     fn contact_gradient(&self, params: &[f64]) -> Result<(ContactFrame, FrameGradient)> {
         check_params(params, 2)?;
         let (alpha, beta) = (params[0], params[1]);
-        let (a, b) = self.radii;
+        let (a, b) = (self.radii.x, self.radii.y);
         let (sb, cb) = beta.sin_cos();
         let r = Point3::new(a * cb, alpha, b * sb);
         let m = Vector3::new(cb / a, 0.0, sb / b);
@@ -92,7 +92,7 @@ impl Surface for Cylinder {
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
         super::surface::check_resolution(resolution)?;
         let nb = (2 * resolution).max(6);
-        let (a, b) = self.radii;
+        let (a, b) = (self.radii.x, self.radii.y);
         let (y0, y1) = self.y_range;
         let nrings = ((y1 - y0) / (TAU * a.max(b) / nb as f64))
             .ceil()
