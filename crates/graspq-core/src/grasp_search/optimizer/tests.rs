@@ -1,6 +1,7 @@
 //! Tests of [`super`]: the local minimiser on smooth, kinked and bounded problems, and its
 //! line-search screen and gradient-sample looks.
-use super::*;
+use super::bfgs::restrict;
+use super::{minimize_box, minimize_box_screened};
 
 #[test]
 fn minimises_a_quadratic_with_an_active_bound() {
