@@ -132,7 +132,7 @@ fn benches(c: &mut Criterion) {
                 ..Default::default()
             };
             g.bench_function(format!("{name}{suffix}"), |b| {
-                b.iter(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap()))
+                b.iter(|| black_box(optimize_parametric(&h, Some(&x0), &opts).unwrap()))
             });
         }
     }
@@ -158,7 +158,9 @@ fn benches(c: &mut Criterion) {
                 ..Default::default()
             };
             g.bench_function(format!("{name}{suffix}"), |b| {
-                b.iter(|| one.install(|| black_box(optimize_parametric(&h, &x0, &opts).unwrap())))
+                b.iter(|| {
+                    one.install(|| black_box(optimize_parametric(&h, Some(&x0), &opts).unwrap()))
+                })
             });
         }
     }

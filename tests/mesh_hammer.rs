@@ -122,7 +122,7 @@ fn zq_example2_hammer_search_reaches_the_grid_optimum() {
         max_iter: 30,
         ..Default::default()
     };
-    let r1 = optimize_parametric(&h, &initial(), &w1).unwrap();
+    let r1 = optimize_parametric(&h, Some(&initial()), &w1).unwrap();
     let wm = SearchOptions {
         criterion: SearchCriterion::wm(),
         starts: 2,
@@ -130,7 +130,7 @@ fn zq_example2_hammer_search_reaches_the_grid_optimum() {
         screen: 4,
         ..w1.clone()
     };
-    let rm = optimize_parametric(&h, &r1.best_trial().params, &wm).unwrap();
+    let rm = optimize_parametric(&h, Some(&r1.best_trial().params), &wm).unwrap();
     for (r, c, paper, grid, n) in [
         (&r1, Criterion::W1, ZQ_HAMMER_PAPER_W1, GRID_BEST_W1, 16),
         (&rm, Criterion::WM, ZQ_HAMMER_PAPER_WM, GRID_BEST_WM, 2),
@@ -176,7 +176,7 @@ fn screened_hammer_trials_return_the_values_of_their_grasps() {
             seed: 11,
             ..Default::default()
         };
-        let r = optimize_parametric(&h, &initial(), &opts).unwrap();
+        let r = optimize_parametric(&h, Some(&initial()), &opts).unwrap();
         for t in &r.history {
             let frames: Vec<_> = h
                 .iter()
@@ -195,7 +195,7 @@ fn screened_hammer_trials_return_the_values_of_their_grasps() {
         // without the look every point is certified
         let plain = optimize_parametric(
             &h,
-            &initial(),
+            Some(&initial()),
             &SearchOptions {
                 local_look: false,
                 ..opts
@@ -222,12 +222,14 @@ fn hammer_search_is_reproducible_for_a_seed() {
         max_iter: 15,
         ..Default::default()
     };
-    let a = optimize_parametric(&h, &initial(), &opts).unwrap();
-    let b = optimize_parametric(&h, &initial(), &opts).unwrap();
+    let a = optimize_parametric(&h, Some(&initial()), &opts).unwrap();
+    let b = optimize_parametric(&h, Some(&initial()), &opts).unwrap();
     assert_eq!(a, b);
+    // no initial point: the centre of the parameter box, the same search
+    assert_eq!(optimize_parametric(&h, None, &opts).unwrap(), a);
     let c = optimize_parametric(
         &h,
-        &initial(),
+        Some(&initial()),
         &SearchOptions {
             seed: 8,
             ..opts.clone()
@@ -246,7 +248,7 @@ fn search_input_errors() {
         ..Default::default()
     };
     assert_eq!(
-        optimize_parametric(&h, &initial()[..9], &opts)
+        optimize_parametric(&h, Some(&initial()[..9]), &opts)
             .unwrap_err()
             .kind(),
         "Shape"
@@ -254,7 +256,7 @@ fn search_input_errors() {
     let mut bad = h.clone();
     bad[3].bounds[0] = (120.0, 40.0);
     assert_eq!(
-        optimize_parametric(&bad, &initial(), &opts)
+        optimize_parametric(&bad, Some(&initial()), &opts)
             .unwrap_err()
             .kind(),
         "OutOfRange"
@@ -262,12 +264,14 @@ fn search_input_errors() {
     let mut nan = initial();
     nan[6] = f64::NAN;
     assert_eq!(
-        optimize_parametric(&h, &nan, &opts).unwrap_err().kind(),
+        optimize_parametric(&h, Some(&nan), &opts)
+            .unwrap_err()
+            .kind(),
         "NonFinite"
     );
     let zero = SearchOptions { starts: 0, ..opts };
     assert_eq!(
-        optimize_parametric(&h, &initial(), &zero)
+        optimize_parametric(&h, Some(&initial()), &zero)
             .unwrap_err()
             .kind(),
         "OutOfRange"

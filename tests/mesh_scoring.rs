@@ -139,7 +139,7 @@ fn mesh_search_moves_contacts_along_the_surface_and_improves_the_grasp() {
         max_iter: 20,
         ..Default::default()
     };
-    let r = optimize_on_mesh(&mesh, &models, &initial, &opts).unwrap();
+    let r = optimize_on_mesh(&mesh, &models, Some(&initial), &opts).unwrap();
     let t0 = &r.history[0];
     assert!(
         t0.value < t0.start_value,
@@ -154,10 +154,10 @@ fn mesh_search_moves_contacts_along_the_surface_and_improves_the_grasp() {
     }
     assert_eq!(
         r,
-        optimize_on_mesh(&mesh, &models, &initial, &opts).unwrap()
+        optimize_on_mesh(&mesh, &models, Some(&initial), &opts).unwrap()
     );
     assert_eq!(
-        optimize_on_mesh(&mesh, &models, &initial[..3], &opts)
+        optimize_on_mesh(&mesh, &models, Some(&initial[..3]), &opts)
             .unwrap_err()
             .kind(),
         "Shape"
@@ -186,7 +186,7 @@ fn mesh_search_trials_return_the_grasps_they_scored() {
         seed: 3,
         ..Default::default()
     };
-    let r = optimize_on_mesh(&mug, &models, &initial, &opts).unwrap();
+    let r = optimize_on_mesh(&mug, &models, Some(&initial), &opts).unwrap();
     for (i, t) in r.history.iter().enumerate() {
         let frames: Vec<ContactFrame> = t
             .params

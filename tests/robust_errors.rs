@@ -221,7 +221,7 @@ fn cancelled_work_is_interrupted() {
     };
     let init = [Point3::new(1.0, 0.0, 0.0), Point3::new(-1.0, 0.0, 0.0)];
     let models = [ContactModel::Pcwf { mu: 0.5 }; 2];
-    let e = gs::optimize_on_mesh(&m, &models, &init, &opts).unwrap_err();
+    let e = gs::optimize_on_mesh(&m, &models, Some(&init), &opts).unwrap_err();
     assert_eq!(e, GraspqError::Interrupted);
     let geo = gs::ObjectGeometry::of_mesh(&m);
     let grasp: Vec<SpatialContact> = init

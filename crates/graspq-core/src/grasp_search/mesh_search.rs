@@ -1,14 +1,14 @@
 //! Grasp search on a triangle mesh: contact points moved along the surface. Each step moves
 //! every contact against the tangential part of `∂d/∂r_j` (Danskin + the closed-form support
 //! gradients, see [`sensitivity`](super::sensitivity)) and projects it back onto the mesh
-//! (closest point), with Armijo backtracking; multi-start from seeded area-weighted samples.
+//! (closest point), with Armijo backtracking; multi-start from seeded area-weighted samples
+//! ([`super::multi_start`]).
 use super::criterion::evaluate;
-use super::parametric::{SearchOptions, SearchResult, Trial, best_trial};
+use super::multi_start::{SearchOptions, SearchResult, Trial, best_trial, run_starts};
 use crate::mesh::{ContactFrame, Mesh, SeededRng, SurfacePoint};
 use crate::wrench::ContactModel;
 use crate::{GraspqError, Result};
 use nalgebra::{Point3, Vector3};
-use rayon::prelude::*;
 
 fn frames_of(points: &[SurfacePoint]) -> Vec<ContactFrame> {
     points
@@ -136,14 +136,27 @@ fn local_search(
     }
 }
 
+/// The start of trial `s` of a search with seed `seed`: `models.len()` area-weighted samples of
+/// the mesh from the seed `SeededRng::fork(seed, s)` draws, settled onto their triangles.
+fn sampled_start(mesh: &Mesh, contacts: usize, seed: u64, s: usize) -> Vec<SurfacePoint> {
+    let seed = SeededRng::fork(seed, s as u64).next_u64();
+    mesh.sample_iter(seed)
+        .take(contacts)
+        .map(|p| mesh.settle(p))
+        .collect()
+}
+
 /// Maximises the grasp quality over contact positions on `mesh` (minimises `d`, or maximises
-/// `Q`) for contacts of the given `models`, from `initial` points (projected onto the surface)
-/// and `opts.starts − 1` seeded random starts sampled by area, in parallel. Trial parameters
-/// are the contact points, flattened `(x, y, z)` per contact.
+/// `Q`) for contacts of the given `models`, from `opts.starts` starts in parallel. Start `s` is
+/// `models.len()` seeded area-weighted samples ([`SearchOptions::seed`] and `s` fix them),
+/// except that `initial` points, when given, replace start 0 (projected onto the surface).
+/// Trial parameters are the contact points, flattened `(x, y, z)` per contact. Errors: no
+/// models, `initial` of the wrong length, counts beyond [`SearchOptions::validate`] and
+/// [`crate::limits::check_contacts`], bad models, `Interrupted`.
 pub fn optimize_on_mesh(
     mesh: &Mesh,
     models: &[ContactModel],
-    initial: &[Point3<f64>],
+    initial: Option<&[Point3<f64>]>,
     opts: &SearchOptions,
 ) -> Result<SearchResult> {
     if models.is_empty() {
@@ -152,7 +165,9 @@ pub fn optimize_on_mesh(
             min: 1,
         });
     }
-    if initial.len() != models.len() {
+    if let Some(initial) = initial
+        && initial.len() != models.len()
+    {
         return Err(GraspqError::Shape {
             item: "initial".into(),
             expected: format!("({}, 3)", models.len()),
@@ -164,35 +179,23 @@ pub fn optimize_on_mesh(
     for (i, m) in models.iter().enumerate() {
         m.validate(i)?;
     }
-    let first: Vec<SurfacePoint> = mesh
-        .project_many(initial)?
-        .into_iter()
-        .map(|p| mesh.settle(p))
-        .collect();
-    let starts: Vec<Vec<SurfacePoint>> = (0..opts.starts)
-        .map(|s| {
-            if s == 0 {
-                first.clone()
-            } else {
-                let seed = SeededRng::fork(opts.seed, s as u64).next_u64();
-                mesh.sample_iter(seed)
-                    .take(models.len())
-                    .map(|p| mesh.settle(p))
-                    .collect()
-            }
-        })
-        .collect();
-    opts.control.begin(starts.len() as u64);
-    let history: Vec<Trial> = starts
-        .into_par_iter()
-        .with_max_len(1) // trials differ widely in cost: one per task
-        .map(|s| {
-            opts.control.check()?;
-            let t = local_search(mesh, models, s, opts);
-            opts.control.step()?;
-            Ok(t)
-        })
-        .collect::<Result<_>>()?;
+    let first = match initial {
+        Some(points) => Some(
+            mesh.project_many(points)?
+                .into_iter()
+                .map(|p| mesh.settle(p))
+                .collect::<Vec<_>>(),
+        ),
+        None => None,
+    };
+    let starts: Vec<usize> = (0..opts.starts).collect();
+    let history = run_starts(&starts, &opts.control, |&s| {
+        let start = match (&first, s) {
+            (Some(first), 0) => first.clone(),
+            _ => sampled_start(mesh, models.len(), opts.seed, s),
+        };
+        local_search(mesh, models, start, opts)
+    })?;
     let points_of = |t: &Trial| -> Vec<SurfacePoint> {
         t.params
             .chunks_exact(3)

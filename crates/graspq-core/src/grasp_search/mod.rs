@@ -5,6 +5,9 @@
 //!   stiffness `Q` (LBR Definition 2) of linear springs with `ρ_max` over the hull.
 //! * [`optimize_parametric`] — search over surface parameters within bounds (ZQ Example 2).
 //! * [`optimize_on_mesh`] — search with contact points moved along a mesh surface.
+//! * [`multi_start`] — the multi-start search both share: options, trials, results.
+//! * [`optimizer`] — the box-constrained nonsmooth local minimiser of the parametric search.
+//! * [`Measure`] — the names `"w1"`, `"wm"`, `"q"` of what a search optimises.
 //! * [`zq_hammer`] — ZQ Example 2's hammer search problem.
 //! * [`objective_sensitivity`] — the chain-rule gradient of a distance in the contact frames.
 //!
@@ -12,6 +15,7 @@
 pub mod batch;
 pub mod criterion;
 pub mod mesh_search;
+pub mod multi_start;
 pub mod object;
 pub mod optimizer;
 pub mod parametric;
@@ -24,11 +28,10 @@ pub use criterion::{
     Evaluation, Measure, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds,
 };
 pub use mesh_search::optimize_on_mesh;
+pub use multi_start::{SearchOptions, SearchResult, Trial, search_distance_options};
 pub use object::{ObjectGeometry, PRIMITIVE_RESOLUTION};
 pub use optimizer::{LocalMin, minimize_box, minimize_box_screened};
-pub use parametric::{
-    ParamContact, SearchOptions, SearchResult, Trial, optimize_parametric, search_distance_options,
-};
+pub use parametric::{ParamContact, optimize_parametric};
 pub use score::{DistancePair, GraspScore, ScoreOptions, score, stiffness_q};
 pub use sensitivity::{FrameSensitivity, contact_forces, objective_sensitivity};
 pub use zq_hammer::{ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer};
