@@ -11,6 +11,8 @@
 //!   sampling, projection, ray casting, antipodal pairs.
 //! * [`grasp_search`] — scoring grasps on objects (both families of measures) and searching
 //!   for the best contacts (parametric and on meshes).
+//! * [`schema`] — the JSON documents the CLI reads, one schema: `serde` input types and their
+//!   conversion into validated objects.
 //! * [`solve`] — the only module that talks to the conic solver (clarabel).
 //! * [`error`] — the one error type, [`GraspqError`].
 //! * [`limits`] — the largest requests accepted (checked before allocating).
@@ -24,6 +26,7 @@ pub mod geometry;
 pub mod grasp_search;
 pub mod limits;
 pub mod mesh;
+pub mod schema;
 pub mod solve;
 pub mod stiffness;
 pub mod wrench;
