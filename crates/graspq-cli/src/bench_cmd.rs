@@ -10,6 +10,7 @@
 //!
 //! `--tol` is the certificate width of every distance (default: the core's 1e-10); the header
 //! line states it, since a loose tol (the value is polished regardless) changes the timings.
+use crate::error::{Context, Result};
 use graspq_core::wrench as w;
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{Rng, SeedableRng};
@@ -58,15 +59,14 @@ fn median(v: &mut [f64]) -> Option<f64> {
 
 /// Grasp `g` of a [`random_batch`] with `m` contacts, built as the batch builds it (PCwF,
 /// `μ = 0.5`, invariant frame).
-fn spatial_grasp(p: &[f64], n: &[f64], g: usize, m: usize) -> Result<w::SpatialGrasp, String> {
+fn spatial_grasp(p: &[f64], n: &[f64], g: usize, m: usize) -> Result<w::SpatialGrasp> {
     let contacts = (g * m..(g + 1) * m)
         .map(|j| {
             let at = |a: &[f64]| nalgebra::Vector3::from_column_slice(&a[j * 3..j * 3 + 3]);
             w::SpatialContact::pcwf(at(p), at(n), 0.5)
         })
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
-    w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant).map_err(|e| e.to_string())
+        .collect::<graspq_core::Result<Vec<_>>>()?;
+    Ok(w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant)?)
 }
 
 /// Seeded random grasp batch: `(points, normals)` flat `(count, m, 3)`.
@@ -97,21 +97,21 @@ pub fn random_batch(seed: u64, count: usize, m: usize) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<()> {
     if args.count == 0 {
         return Err("--count must be >= 1".into());
     }
     if args.repeats == 0 {
         return Err("--repeats must be >= 1".into());
     }
-    w::Cone::linearised(args.edges).map_err(|e| format!("--edges: {e}"))?;
+    w::Cone::linearised(args.edges).flag("--edges")?;
     for &m in &args.contacts {
         if m == 0 {
             return Err("--contacts: every contact count must be >= 1".into());
         }
         // The random grasps of one round are generated and held like samples.
         let max = graspq_core::limits::MAX_SAMPLES / m;
-        graspq_core::limits::check("--count", args.count as u128, max as u128, || {
+        graspq_core::limits::check("count", args.count as u128, max as u128, || {
             format!(
                 "{} grasps of {m} contacts would generate {} random contacts per round (at most {})",
                 args.count,
@@ -119,17 +119,16 @@ pub fn run(args: Args) -> Result<(), String> {
                 graspq_core::limits::MAX_SAMPLES
             )
         })
-        .map_err(|e| e.to_string())?;
+        .flags()?;
     }
     let base = w::DistanceOptions {
         tol: args.tol,
         ..Default::default()
     };
-    base.validate().map_err(|e| format!("--tol: {e}"))?;
+    base.validate().flag("--tol")?;
     let threads = match args.threads {
-        Some(0) => return Err("--threads must be >= 1 (got 0)".into()),
         Some(t) => {
-            w::check_threads(t).map_err(|e| format!("--{e}"))?;
+            w::check_threads(t).flags()?;
             t
         }
         None => rayon::current_num_threads(),
@@ -155,7 +154,7 @@ pub fn run(args: Args) -> Result<(), String> {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").map_err(|e| e.to_string())?,
+        ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").expect("a valid template"),
     );
     outln!(
         "graspq bench: {} random PCwF grasps (mu = 0.5) per contact count, seed {}, tol {:e}",
@@ -179,7 +178,7 @@ pub fn run(args: Args) -> Result<(), String> {
         let (p, n) = random_batch(args.seed, args.count, m);
         let grasps = (0..args.count)
             .map(|g| spatial_grasp(&p, &n, g, m))
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect::<Result<Vec<_>>>()?;
         for (name, crit, cone) in variants {
             let options = w::DistanceOptions { cone, ..base };
             let spec = w::BatchSpec {
@@ -191,23 +190,23 @@ pub fn run(args: Args) -> Result<(), String> {
                 tangents: None,
                 mu: &[0.5],
                 mu_s: &[0.0],
-                contact: w::BatchContact::Pcwf,
+                contact: w::ContactKind::Pcwf,
                 torque_origin: None,
                 length_scale: None,
                 criterion: crit,
                 options,
             };
-            let cone_name = crate::eval_cmd::cone_name(cone);
+            let cone_name = cone.to_string();
             bar.set_message(format!("m = {m}, {name} {cone_name}"));
             let (mut gs1, mut gsn) = (Vec::new(), Vec::new());
             let mut r1 = None;
             for _ in 0..args.repeats {
                 let t = Instant::now();
-                let a = w::distance_batch(&spec, Some(1)).map_err(|e| e.to_string())?;
+                let a = w::distance_batch(&spec, Some(1))?;
                 gs1.push(args.count as f64 / t.elapsed().as_secs_f64());
                 bar.inc(1);
                 let t = Instant::now();
-                let b = w::distance_batch(&spec, Some(threads)).map_err(|e| e.to_string())?;
+                let b = w::distance_batch(&spec, Some(threads))?;
                 gsn.push(args.count as f64 / t.elapsed().as_secs_f64());
                 bar.inc(1);
                 if a.d != b.d {
@@ -227,7 +226,8 @@ pub fn run(args: Args) -> Result<(), String> {
                         "per-grasp and batch results differ (m = {m}, {name} {cone_name}, \
                          grasp {g}: {} vs {})",
                         r.d, r1.d[g]
-                    ));
+                    )
+                    .into());
                 }
                 us_all.push(us);
                 if r.force_closure {
@@ -242,7 +242,7 @@ pub fn run(args: Args) -> Result<(), String> {
             );
             let med_all = median(&mut us_all).expect("count >= 1");
             let med_fc = median(&mut us_fc).map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
-            bar.suspend(|| -> Result<(), String> {
+            bar.suspend(|| -> Result<()> {
                 outln!(
                     "{:>8} {:>9} {:>13} {:>13.1} {:>14.1} {:>7.2} {:>9.1} {:>12} {:>8}",
                     m,

@@ -1,13 +1,12 @@
 //! `graspq fixture FILE.json [--fingers 3|4] [--svg OUT.svg] [--json]`: the globally optimal
-//! frictionless fixture of a polygon (LBR V).
-//!
-//! Input schema (README, section "Optimal fixtures"):
-//! `{"vertices": [[x, y], …], "fingers": 3, "k": 1.0 | [k per edge], "f_total": 1.0,
-//!   "finger_radius": 0.0}` — only `vertices` is required; `--fingers` overrides `fingers`.
+//! frictionless fixture of a polygon (LBR V). The input is a [`FixtureDoc`] of the core's one
+//! schema ([`graspq_core::schema`]): `{"vertices": [[x, y], …], "fingers": 3, "k": 1.0 | [k per
+//! edge], "f_total": 1.0, "finger_radius": 0.0}` — only `vertices` is required; `--fingers`
+//! overrides `fingers`.
+use crate::error::{Context, Result, read_json, write_text};
 use crate::out::Progress;
 use graspq_core::fixture::{self as fx, Fixture};
-use graspq_core::geometry::Polygon;
-use serde::Deserialize;
+use graspq_core::schema::FixtureDoc;
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -25,25 +24,6 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
-}
-
-/// `k` in the input: one value or one per edge.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum Stiffness {
-    One(f64),
-    PerEdge(Vec<f64>),
-}
-
-/// The input file.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Input {
-    vertices: Vec<[f64; 2]>,
-    fingers: Option<usize>,
-    k: Option<Stiffness>,
-    f_total: Option<f64>,
-    finger_radius: Option<f64>,
 }
 
 fn pt(p: &nalgebra::Point2<f64>) -> Value {
@@ -74,7 +54,7 @@ pub fn to_json(f: &Fixture) -> Value {
         "status": f.status(),
         "q": f.q(),
         "gap": f.gap,
-        "sigma": g.map(|g| g.sigma.to_vec()),
+        "sigma": g.map(|g| g.sigma.as_slice().to_vec()),
         "mu": g.map(|g| g.mu),
         "mu_eq": g.map(|g| g.mu_eq),
         "rho_max": g.map(|g| g.rho_max),
@@ -89,39 +69,20 @@ pub fn to_json(f: &Fixture) -> Value {
 }
 
 /// Reads and solves a fixture file.
-pub fn solve_file(path: &std::path::Path, fingers: Option<usize>) -> Result<Fixture, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let input: Input = serde_json::from_str(&text)
-        .map_err(|e| format!("{}: invalid fixture JSON: {e}", path.display()))?;
-    let count = fx::FingerCount::from_count(fingers.or(input.fingers).unwrap_or(3))
-        .map_err(|e| e.to_string())?;
-    // Before the polygon's O(n²) simplicity check.
-    graspq_core::limits::check_fixture("vertices", count.get(), input.vertices.len())
-        .map_err(|e| e.to_string())?;
-    let polygon = Polygon::from_rows(&input.vertices).map_err(|e| e.to_string())?;
-    let defaults = fx::FixtureOptions::new(count);
-    let options = fx::FixtureOptions {
-        stiffness: match input.k {
-            None => defaults.stiffness.clone(),
-            Some(Stiffness::One(k)) => vec![k],
-            Some(Stiffness::PerEdge(k)) => k,
-        },
-        f_total: input.f_total.unwrap_or(defaults.f_total),
-        finger_radius: input.finger_radius.unwrap_or(defaults.finger_radius),
-        ..defaults
-    };
+pub fn solve_file(path: &std::path::Path, fingers: Option<usize>) -> Result<Fixture> {
+    let doc: FixtureDoc = read_json(path)?;
+    let (polygon, options) = doc.problem(fingers).context(path.display())?;
     let pb = Progress::new(0, "edge combinations");
     let options = fx::FixtureOptions {
         control: pb.control(),
         ..options
     };
-    let r = fx::optimal_fixture(&polygon, &options).map_err(|e| e.to_string());
+    let r = fx::optimal_fixture(&polygon, &options).context(path.display());
     pb.finish();
     r
 }
 
-fn print_table(f: &Fixture) -> Result<(), String> {
+fn print_table(f: &Fixture) -> Result<()> {
     outln!("optimal {}-finger fixture: {}", f.fingers, f.status());
     if let Some(g) = f.grasp() {
         outln!(
@@ -178,15 +139,14 @@ fn print_table(f: &Fixture) -> Result<(), String> {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<()> {
     let f = solve_file(&args.file, args.fingers)?;
     if let Some(path) = &args.svg {
         let title = args
             .file
             .file_name()
             .map_or("fixture".into(), |n| n.to_string_lossy().into_owned());
-        std::fs::write(path, fx::fixture_svg(&f, &title))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        write_text(path, &fx::fixture_svg(&f, &title))?;
     }
     if args.json {
         outln!(

@@ -1,8 +1,9 @@
 //! `graspq`: the command-line face of graspq.
 //!
 //! Every subcommand is one file; this file only parses arguments and dispatches. Human-readable
-//! tables by default, JSON with `--json`. Errors print the core's message on one line and exit
-//! with status 2; a closed output pipe exits quietly with status 0 ([`out`]).
+//! tables by default, JSON with `--json`. Errors ([`error::CliError`]) print on one line and
+//! exit with status 2; a closed output pipe exits quietly with status 0 ([`out`]). The JSON
+//! inputs are the core's one schema ([`graspq_core::schema`]).
 use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::process::ExitCode;
@@ -11,6 +12,7 @@ use std::process::ExitCode;
 mod out;
 mod bench_cmd;
 mod demo;
+mod error;
 mod eval_cmd;
 mod fixture_cmd;
 mod mesh_cmd;

@@ -2,25 +2,22 @@
 //! JSON, and grasp search on the surface. Progress bars go to stderr ([`crate::out`]);
 //! `sample` streams its samples, so it takes any `--n`.
 //!
-//! `graspq mesh score FILE CONTACTS.json` reads
+//! `graspq mesh score FILE CONTACTS.json` reads a [`ScoreDoc`] (the one schema of
+//! [`graspq_core::schema`]): `{"contacts": [{"point": [x, y, z], "normal": [nx, ny, nz]}, ...]}`
+//! for one grasp, `{"grasps": [[...], ...]}` for many, with the contacts' `model`, `mu`, `mu_s`
+//! and the springs `kn`, `kt` per contact or at the top level.
 //!
-//! ```json
-//! { "contact": "pcwf", "mu": 0.5, "mu_s": 0.0, "kn": 1.0, "kt": 1.0,
-//!   "contacts": [ { "point": [x, y, z], "normal": [nx, ny, nz] }, ... ] }
-//! ```
-//!
-//! or, for many grasps of the same object, `"grasps": [[{...}, ...], ...]` instead of
-//! `"contacts"`. Normals are unit inward normals; `contact` is `fpc`, `pcwf`, `sfcl` or `sfce`.
+//! `graspq mesh search` is the core's multi-start search ([`gs::optimize_on_mesh`]) with every
+//! start sampled: the same starts as Python's `optimize_grasp(mesh, kinds, None, starts=…,
+//! seed=…)`.
+use crate::error::{Context, Result, read_json};
 use crate::out::Progress;
 use graspq_core::grasp_search as gs;
 use graspq_core::mesh::Mesh;
-use graspq_core::wrench::{self as w, ContactModel, SpatialContact};
-use nalgebra::{Point3, Vector3};
-use rayon::prelude::*;
-use serde::Deserialize;
+use graspq_core::schema::ScoreDoc;
+use graspq_core::wrench::ContactKind;
 use serde_json::{Value, json};
 use std::path::PathBuf;
-use std::str::FromStr;
 
 /// Arguments of `graspq mesh`.
 #[derive(clap::Args)]
@@ -91,53 +88,12 @@ enum MeshCommand {
     },
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ContactIn {
-    point: [f64; 3],
-    normal: [f64; 3],
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ScoreIn {
-    #[serde(default = "default_contact")]
-    contact: String,
-    #[serde(default = "default_mu")]
-    mu: f64,
-    #[serde(default)]
-    mu_s: f64,
-    #[serde(default = "one")]
-    kn: f64,
-    #[serde(default = "one")]
-    kt: f64,
-    contacts: Option<Vec<ContactIn>>,
-    grasps: Option<Vec<Vec<ContactIn>>>,
-}
-
-fn default_contact() -> String {
-    "pcwf".into()
-}
-fn default_mu() -> f64 {
-    0.5
-}
-fn one() -> f64 {
-    1.0
-}
-
-fn model(kind: &str, mu: f64, mu_s: f64) -> Result<ContactModel, String> {
-    Ok(w::BatchContact::from_str(kind)
-        .map_err(|e| e.to_string())?
-        .spatial_model(mu, mu_s))
-}
-
 /// An error of grasp `g` of the JSON input, named as the file names it: `contacts[i]` for a
-/// single grasp, `grasps[g][i]` for many.
-fn grasp_error(single: bool, g: usize, e: graspq_core::GraspqError) -> String {
-    if single {
-        e.to_string()
-    } else {
-        e.in_grasp(g).to_string()
+/// single grasp, `grasps[g][i]` for many ([`graspq_core::GraspqError::InGrasp`]).
+fn single_grasp(single: bool, e: graspq_core::GraspqError) -> graspq_core::GraspqError {
+    match e {
+        graspq_core::GraspqError::InGrasp { source, .. } if single => *source,
+        e => e,
     }
 }
 
@@ -153,7 +109,7 @@ fn score_json(s: &gs::GraspScore) -> Value {
 }
 
 /// Runs `graspq mesh ...`.
-pub fn run(args: Args) -> Result<(), String> {
+pub fn run(args: Args) -> Result<()> {
     match args.command {
         MeshCommand::Sample {
             file,
@@ -161,7 +117,7 @@ pub fn run(args: Args) -> Result<(), String> {
             seed,
             json,
         } => {
-            let mesh = Mesh::load(&file).map_err(|e| e.to_string())?;
+            let mesh = Mesh::load(&file)?;
             // Streamed: any count, nothing held in memory, and `| head` stops it early.
             let pb = Progress::new(n as u64, "sampling");
             let samples = mesh.sample_iter(seed).take(n);
@@ -207,52 +163,21 @@ pub fn run(args: Args) -> Result<(), String> {
             contacts,
             json,
         } => {
-            let mesh = Mesh::load(&file).map_err(|e| e.to_string())?;
-            let text = std::fs::read_to_string(&contacts)
-                .map_err(|e| format!("cannot read {}: {e}", contacts.display()))?;
-            let input: ScoreIn =
-                serde_json::from_str(&text).map_err(|e| format!("{}: {e}", contacts.display()))?;
-            let m = model(&input.contact, input.mu, input.mu_s)?;
-            let single = input.contacts.is_some();
-            let grasps: Vec<Vec<ContactIn>> = match (input.contacts, input.grasps) {
-                (Some(c), None) => vec![c],
-                (None, Some(g)) => g,
-                _ => return Err("give exactly one of \"contacts\" and \"grasps\"".into()),
-            };
-            let grasps: Vec<Vec<SpatialContact>> = grasps
-                .iter()
-                .enumerate()
-                .map(|(g, contacts)| {
-                    contacts
-                        .iter()
-                        .enumerate()
-                        .map(|(i, c)| {
-                            SpatialContact::new_indexed(
-                                i,
-                                Vector3::from(c.point),
-                                Vector3::from(c.normal),
-                                m,
-                                None,
-                            )
-                        })
-                        .collect::<graspq_core::Result<Vec<_>>>()
-                        .map_err(|e| grasp_error(single, g, e))
-                })
-                .collect::<Result<Vec<_>, String>>()?;
+            let mesh = Mesh::load(&file)?;
+            let doc: ScoreDoc = read_json(&contacts)?;
+            let origin = contacts.display();
+            let grasps = doc.grasps().context(&origin)?;
             let geo = gs::ObjectGeometry::of_mesh(&mesh);
             let opts = gs::ScoreOptions {
-                springs: Some((input.kn, input.kt)),
+                springs: Some(doc.springs().context(&origin)?),
                 ..Default::default()
             };
             let pb = Progress::new(grasps.len() as u64, "scoring");
             let scores = gs::score_batch_checked(&geo, &grasps, &opts, &pb.control());
             pb.finish();
-            let scores = scores.map_err(|e| match e {
-                graspq_core::GraspqError::InGrasp { grasp, source } => {
-                    grasp_error(single, grasp, *source)
-                }
-                e => e.to_string(),
-            })?;
+            let scores = scores
+                .map_err(|e| single_grasp(doc.is_single(), e))
+                .context(&origin)?;
             if json {
                 let v: Vec<Value> = scores.iter().map(score_json).collect();
                 outln!("{}", json!({ "scores": v }));
@@ -293,78 +218,49 @@ pub fn run(args: Args) -> Result<(), String> {
             seed,
             json,
         } => {
-            let mesh = Mesh::load(&file).map_err(|e| e.to_string())?;
-            let m = model(&contact, mu, mu_s)?;
-            let crit = match criterion.as_str() {
-                "q" => gs::SearchCriterion::Stiffness {
-                    kn: 1.0,
-                    kt: 1.0,
-                    object: gs::ObjectGeometry::of_mesh(&mesh),
-                },
-                c => gs::SearchCriterion::Distance {
-                    criterion: w::Criterion::from_str(c).map_err(|e| e.to_string())?,
-                    frame: w::TorqueFrame::Invariant,
-                },
-            };
+            let mesh = Mesh::load(&file)?;
+            let kind: ContactKind = contact.parse().flags()?;
+            let measure: gs::Measure = criterion.parse().flags()?;
+            let crit = measure.criterion(1.0, 1.0, || Ok(gs::ObjectGeometry::of_mesh(&mesh)))?;
+            graspq_core::limits::check_contacts(contacts).flags()?;
+            let pb = Progress::new(starts as u64, "search");
             let opts = gs::SearchOptions {
                 criterion: crit,
-                starts: 1,
+                starts,
                 seed,
                 max_iter,
+                control: pb.control(),
                 ..Default::default()
             };
-            // This command runs the starts itself (each from area samples): check the counts
-            // the core would check for `starts` starts.
-            gs::SearchOptions {
-                starts,
-                ..opts.clone()
-            }
-            .validate()
-            .map_err(|e| format!("--{}", e.to_string().replace('_', "-")))?;
-            graspq_core::limits::check_contacts(contacts).map_err(|e| format!("--{e}"))?;
-            let models = vec![m; contacts];
-            let pb = Progress::new(starts as u64, "search");
-            let control = pb.control();
-            control.begin(starts as u64);
-            let trials: Vec<gs::SearchResult> = (0..starts as u64)
-                .into_par_iter()
-                .map(|s| {
-                    control.check()?;
-                    let init: Vec<Point3<f64>> = mesh
-                        .sample_iter(seed.wrapping_add(s))
-                        .take(contacts)
-                        .map(|p| p.point)
-                        .collect();
-                    let r = gs::optimize_on_mesh(&mesh, &models, &init, &opts);
-                    control.step()?;
-                    r
-                })
-                .collect::<graspq_core::Result<Vec<_>>>()
-                .map_err(|e| e.to_string())?;
+            opts.validate().flags()?;
+            let models = vec![kind.spatial_model(mu, mu_s); contacts];
+            let result = gs::optimize_on_mesh(&mesh, &models, None, &opts);
             pb.finish();
-            let best = trials
-                .iter()
-                .min_by(|a, b| a.best_trial().value.total_cmp(&b.best_trial().value))
-                .ok_or("no starts")?;
-            let value = best.best_trial().value;
-            let name = if criterion == "q" { "-Q" } else { "d" };
+            let result = result?;
+            let best = result.best_trial();
+            let value = best.value;
+            let name = match measure {
+                gs::Measure::Stiffness => "-Q",
+                gs::Measure::Distance(_) => "d",
+            };
             if json {
-                let pts: Vec<Value> = best
+                let pts: Vec<Value> = result
                     .frames
                     .iter()
                     .map(|f| json!({"point": [f.r.x, f.r.y, f.r.z], "normal": [f.n.x, f.n.y, f.n.z]}))
                     .collect();
-                let hist: Vec<Value> = trials
+                let hist: Vec<Value> = result
+                    .history
                     .iter()
-                    .map(|t| json!({"start_value": t.best_trial().start_value, "value": t.best_trial().value, "evaluations": t.best_trial().evaluations}))
+                    .map(|t| json!({"start_value": t.start_value, "value": t.value, "evaluations": t.evaluations, "iterations": t.iterations}))
                     .collect();
                 outln!(
                     "{}",
-                    json!({"criterion": criterion, "value": value, "contacts": pts, "history": hist})
+                    json!({"criterion": measure.name(), "value": value, "best": result.best, "contacts": pts, "history": hist})
                 );
             } else {
-                outln!("best {name} = {value:.6} over {starts} starts ({criterion})");
-                for f in &best.frames {
+                outln!("best {name} = {value:.6} over {starts} starts ({measure})");
+                for f in &result.frames {
                     outln!(
                         "  point ({:>10.4}, {:>10.4}, {:>10.4})  normal ({:>7.4}, {:>7.4}, {:>7.4})",
                         f.r.x,

@@ -9,6 +9,7 @@
 //!
 //! Progress ([`Progress`]) goes to stderr, only when stderr is a terminal, `--quiet` was not
 //! given and the work has taken more than a second.
+use crate::error::{CliError, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::cell::RefCell;
 use std::io::{self, BufWriter, IsTerminal, Write};
@@ -32,17 +33,17 @@ pub fn quiet() -> bool {
     QUIET.load(Ordering::Relaxed)
 }
 
-fn handle(r: io::Result<()>) -> Result<(), String> {
+fn handle(r: io::Result<()>) -> Result<()> {
     match r {
         Ok(()) => Ok(()),
         // The reader is gone (`| head`): nothing more is wanted, a quiet success.
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => std::process::exit(0),
-        Err(e) => Err(format!("cannot write to standard output: {e}")),
+        Err(e) => Err(CliError::Stdout(e)),
     }
 }
 
 /// Writes one line (the text and `\n`) to standard output.
-pub fn line(args: std::fmt::Arguments<'_>) -> Result<(), String> {
+pub fn line(args: std::fmt::Arguments<'_>) -> Result<()> {
     OUT.with(|o| {
         let mut o = o.borrow_mut();
         handle(o.write_fmt(args).and_then(|()| o.write_all(b"\n")))?;
@@ -54,11 +55,11 @@ pub fn line(args: std::fmt::Arguments<'_>) -> Result<(), String> {
 }
 
 /// Flushes standard output (the end of every command).
-pub fn flush() -> Result<(), String> {
+pub fn flush() -> Result<()> {
     OUT.with(|o| handle(o.borrow_mut().flush()))
 }
 
-/// Writes one formatted line to standard output; `?`s the error (`Result<_, String>`).
+/// Writes one formatted line to standard output; `?`s the error ([`CliError::Stdout`]).
 macro_rules! outln {
     () => { $crate::out::line(format_args!(""))? };
     ($($t:tt)*) => { $crate::out::line(format_args!($($t)*))? };

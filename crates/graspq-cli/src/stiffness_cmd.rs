@@ -1,85 +1,21 @@
 //! `graspq stiffness FILE.json [--json]`: the stiffness quality (LBR Definition 2) of a grasp
-//! described in JSON. Schema (README "Stiffness"):
-//!
-//! ```json
-//! { "name": "optional text",
-//!   "stiffness": [[...], ...],            // a 3×3 (planar) or 6×6 (spatial) K, row by row, or
-//!   "contacts": [ { "point": [x, y(, z)], "normal": [nx, ny(, nz)], "kn": 1.0, "kt": 1.0 } ],
-//!   "vertices": [[x, y(, z)], ...] }      // the object's (hull) vertices, in the frame of K
-//! ```
-//!
-//! Exactly one of `stiffness` and `contacts`. `kt` defaults to 0 (frictionless contact).
+//! described in JSON: a [`StiffnessDoc`] of the core's one schema ([`graspq_core::schema`]) —
+//! a 3×3 or 6×6 `K`, or linear-spring contacts `{"point", "normal", "kn", "kt"}`, and the
+//! object's vertices in the frame of `K`.
+use crate::error::{Context, Result, parse_json, read_text};
+use graspq_core::schema::{StiffnessDoc, StiffnessProblem};
 use graspq_core::stiffness as st;
-use nalgebra::{Matrix3, Matrix6, Point2, Point3, Vector2, Vector3};
-use serde::Deserialize;
 use serde_json::{Value, json};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `graspq stiffness`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The grasp, as JSON (schema in the README).
+    /// The grasp, as JSON (the core's schema).
     pub file: PathBuf,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
-}
-
-/// One linear-spring contact of the input.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ContactIn {
-    point: Vec<f64>,
-    normal: Vec<f64>,
-    kn: f64,
-    #[serde(default)]
-    kt: f64,
-}
-
-/// The input document.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Input {
-    #[serde(default)]
-    name: Option<String>,
-    #[serde(default)]
-    stiffness: Option<Vec<Vec<f64>>>,
-    #[serde(default)]
-    contacts: Option<Vec<ContactIn>>,
-    vertices: Vec<Vec<f64>>,
-}
-
-fn fixed<'a, const D: usize>(
-    item: &str,
-    rows: impl IntoIterator<Item = &'a Vec<f64>>,
-) -> Result<Vec<[f64; D]>, String> {
-    rows.into_iter()
-        .enumerate()
-        .map(|(i, r)| {
-            <[f64; D]>::try_from(r.as_slice())
-                .map_err(|_| format!("{item}[{i}] has {} numbers, expected {D}", r.len()))
-        })
-        .collect()
-}
-
-fn matrix_rows<const N: usize>(rows: &[Vec<f64>]) -> Result<Vec<f64>, String> {
-    if rows.len() != N || rows.iter().any(|r| r.len() != N) {
-        return Err(format!("stiffness must be {N}×{N}"));
-    }
-    Ok(rows.iter().flatten().copied().collect())
-}
-
-fn contacts_dim(c: &[ContactIn]) -> Result<usize, String> {
-    let d = c
-        .first()
-        .map(|c| c.point.len())
-        .ok_or("contacts is empty: at least 1 needed")?;
-    if d != 2 && d != 3 {
-        return Err(format!(
-            "contacts[0].point has {d} numbers, expected 2 or 3"
-        ));
-    }
-    Ok(d)
 }
 
 fn mat_json<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Value {
@@ -90,129 +26,66 @@ fn mat_json<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) ->
     )
 }
 
-fn err(e: graspq_core::GraspqError) -> String {
-    e.to_string()
-}
-
-/// Evaluates the grasp; the report as JSON (also the source of the table).
-pub fn evaluate(text: &str) -> Result<Value, String> {
-    let input: Input =
-        serde_json::from_str(text).map_err(|e| format!("invalid grasp JSON: {e}"))?;
-    let dim = match (&input.stiffness, &input.contacts) {
-        (Some(_), Some(_)) => {
-            return Err("give either \"stiffness\" or \"contacts\", not both".into());
+/// Evaluates the grasp of the document `text` (read from `path`); the report as JSON (also the
+/// source of the table).
+pub fn evaluate(path: &Path, text: &str) -> Result<Value> {
+    let doc: StiffnessDoc = parse_json(path, text)?;
+    let origin = path.display();
+    let mut report = json!({ "name": doc.name });
+    let obj = report.as_object_mut().expect("an object");
+    match doc.problem().context(&origin)? {
+        StiffnessProblem::Planar { k, vertices } => {
+            let q = st::planar_quality(&k, &vertices).context(&origin)?;
+            let d = st::planar_max_deflection(&k, &vertices).context(&origin)?;
+            obj.insert("dim".into(), json!(2));
+            obj.insert("K".into(), mat_json(k.matrix()));
+            obj.insert("q".into(), json!(q.q));
+            obj.insert("limiting".into(), json!(q.limiting.as_str()));
+            obj.insert("sigma".into(), json!(q.sigma.as_slice()));
+            obj.insert("mu".into(), json!([q.mu]));
+            obj.insert("mu_eq".into(), json!([q.mu_eq]));
+            obj.insert("rho_max".into(), json!([q.rho_max]));
+            obj.insert("pitch".into(), json!([0.0]));
+            obj.insert("axis_point".into(), json!([[q.center.x, q.center.y]]));
+            obj.insert("center".into(), json!([q.center.x, q.center.y]));
+            obj.insert("farthest_vertex".into(), json!([q.farthest_vertex]));
+            obj.insert(
+                "max_deflection".into(),
+                json!({ "value": d.value, "vertex": d.vertex, "wrench": d.wrench.as_slice() }),
+            );
         }
-        (None, None) => {
-            return Err("missing \"stiffness\" (a 3×3 or 6×6 matrix) or \"contacts\"".into());
+        StiffnessProblem::Spatial { k, vertices } => {
+            let q = st::spatial_quality(&k, &vertices).context(&origin)?;
+            let d = st::spatial_max_deflection(&k, &vertices).context(&origin)?;
+            obj.insert("dim".into(), json!(3));
+            obj.insert("K".into(), mat_json(k.matrix()));
+            obj.insert("q".into(), json!(q.q));
+            obj.insert("limiting".into(), json!(q.limiting.as_str()));
+            obj.insert("sigma".into(), json!(q.sigma.as_slice()));
+            obj.insert("mu".into(), json!(q.mu.as_slice()));
+            obj.insert("mu_eq".into(), json!(q.mu_eq.as_slice()));
+            obj.insert("rho_max".into(), json!(q.rho_max.as_slice()));
+            obj.insert("pitch".into(), json!(q.pitch.as_slice()));
+            obj.insert(
+                "axis_point".into(),
+                json!(
+                    q.axis_point
+                        .iter()
+                        .map(|p| [p.x, p.y, p.z])
+                        .collect::<Vec<_>>()
+                ),
+            );
+            obj.insert(
+                "omega".into(),
+                json!(q.omega.iter().map(|w| [w.x, w.y, w.z]).collect::<Vec<_>>()),
+            );
+            obj.insert("center".into(), Value::Null);
+            obj.insert("farthest_vertex".into(), json!(q.farthest_vertex));
+            obj.insert(
+                "max_deflection".into(),
+                json!({ "value": d.value, "vertex": d.vertex, "wrench": d.wrench.as_slice() }),
+            );
         }
-        (Some(k), None) => match k.len() {
-            3 => 2,
-            6 => 3,
-            n => {
-                return Err(format!(
-                    "stiffness has {n} rows, expected 3 (planar) or 6 (spatial)"
-                ));
-            }
-        },
-        (None, Some(c)) => contacts_dim(c)?,
-    };
-    let mut report = json!({ "name": input.name, "dim": dim });
-    if dim == 2 {
-        let k = match (&input.stiffness, &input.contacts) {
-            (Some(k), _) => Matrix3::from_row_slice(&matrix_rows::<3>(k)?),
-            (_, Some(c)) => {
-                let p: Vec<Point2<f64>> = fixed::<2>("contacts.point", c.iter().map(|c| &c.point))?
-                    .into_iter()
-                    .map(Point2::from)
-                    .collect();
-                let n: Vec<Vector2<f64>> =
-                    fixed::<2>("contacts.normal", c.iter().map(|c| &c.normal))?
-                        .into_iter()
-                        .map(Vector2::from)
-                        .collect();
-                let kn: Vec<f64> = c.iter().map(|c| c.kn).collect();
-                let kt: Vec<f64> = c.iter().map(|c| c.kt).collect();
-                st::planar_spring_stiffness(&p, &n, &kn, &kt).map_err(err)?
-            }
-            _ => unreachable!("checked above"),
-        };
-        let v: Vec<Point2<f64>> = fixed::<2>("vertices", &input.vertices)?
-            .into_iter()
-            .map(Point2::from)
-            .collect();
-        let ks = st::PlanarStiffness::new(k).map_err(err)?;
-        let q = st::planar_quality(&ks, &v).map_err(err)?;
-        let d = st::planar_max_deflection(&ks, &v).map_err(err)?;
-        let obj = report.as_object_mut().expect("object");
-        obj.insert("K".into(), mat_json(ks.matrix()));
-        obj.insert("q".into(), json!(q.q));
-        obj.insert("limiting".into(), json!(q.limiting.as_str()));
-        obj.insert("sigma".into(), json!(q.sigma));
-        obj.insert("mu".into(), json!([q.mu]));
-        obj.insert("mu_eq".into(), json!([q.mu_eq]));
-        obj.insert("rho_max".into(), json!([q.rho_max]));
-        obj.insert("pitch".into(), json!([0.0]));
-        obj.insert("axis_point".into(), json!([[q.center.x, q.center.y]]));
-        obj.insert("center".into(), json!([q.center.x, q.center.y]));
-        obj.insert("farthest_vertex".into(), json!([q.farthest_vertex]));
-        obj.insert(
-            "max_deflection".into(),
-            json!({ "value": d.value, "vertex": d.vertex, "wrench": d.wrench.as_slice() }),
-        );
-    } else {
-        let k = match (&input.stiffness, &input.contacts) {
-            (Some(k), _) => Matrix6::from_row_slice(&matrix_rows::<6>(k)?),
-            (_, Some(c)) => {
-                let p: Vec<Point3<f64>> = fixed::<3>("contacts.point", c.iter().map(|c| &c.point))?
-                    .into_iter()
-                    .map(Point3::from)
-                    .collect();
-                let n: Vec<Vector3<f64>> =
-                    fixed::<3>("contacts.normal", c.iter().map(|c| &c.normal))?
-                        .into_iter()
-                        .map(Vector3::from)
-                        .collect();
-                let kn: Vec<f64> = c.iter().map(|c| c.kn).collect();
-                let kt: Vec<f64> = c.iter().map(|c| c.kt).collect();
-                st::spatial_spring_stiffness(&p, &n, &kn, &kt).map_err(err)?
-            }
-            _ => unreachable!("checked above"),
-        };
-        let v: Vec<Point3<f64>> = fixed::<3>("vertices", &input.vertices)?
-            .into_iter()
-            .map(Point3::from)
-            .collect();
-        let ks = st::SpatialStiffness::new(k).map_err(err)?;
-        let q = st::spatial_quality(&ks, &v).map_err(err)?;
-        let d = st::spatial_max_deflection(&ks, &v).map_err(err)?;
-        let obj = report.as_object_mut().expect("object");
-        obj.insert("K".into(), mat_json(ks.matrix()));
-        obj.insert("q".into(), json!(q.q));
-        obj.insert("limiting".into(), json!(q.limiting.as_str()));
-        obj.insert("sigma".into(), json!(q.sigma));
-        obj.insert("mu".into(), json!(q.mu));
-        obj.insert("mu_eq".into(), json!(q.mu_eq));
-        obj.insert("rho_max".into(), json!(q.rho_max));
-        obj.insert("pitch".into(), json!(q.pitch));
-        obj.insert(
-            "axis_point".into(),
-            json!(
-                q.axis_point
-                    .iter()
-                    .map(|p| [p.x, p.y, p.z])
-                    .collect::<Vec<_>>()
-            ),
-        );
-        obj.insert(
-            "omega".into(),
-            json!(q.omega.iter().map(|w| [w.x, w.y, w.z]).collect::<Vec<_>>()),
-        );
-        obj.insert("center".into(), Value::Null);
-        obj.insert("farthest_vertex".into(), json!(q.farthest_vertex));
-        obj.insert(
-            "max_deflection".into(),
-            json!({ "value": d.value, "vertex": d.vertex, "wrench": d.wrench.as_slice() }),
-        );
     }
     Ok(report)
 }
@@ -308,14 +181,12 @@ pub fn table(r: &Value) -> String {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
-    let text = std::fs::read_to_string(&args.file)
-        .map_err(|e| format!("cannot read {}: {e}", args.file.display()))?;
-    let report = evaluate(&text)?;
+pub fn run(args: Args) -> Result<()> {
+    let report = evaluate(&args.file, &read_text(&args.file)?)?;
     if args.json {
         outln!(
             "{}",
-            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
+            serde_json::to_string_pretty(&report).expect("JSON values serialise")
         );
     } else {
         let t = table(&report);
@@ -328,12 +199,15 @@ pub fn run(args: Args) -> Result<(), String> {
 mod tests {
     use super::*;
 
+    fn eval(text: &str) -> Result<Value> {
+        evaluate(Path::new("k.json"), text)
+    }
+
     #[test]
     fn planar_raw_k() {
-        let r = evaluate(
-            r#"{"stiffness": [[3,0,0],[0,3,0],[0,0,2]], "vertices": [[1,0],[0,1],[-1,0]]}"#,
-        )
-        .unwrap();
+        let r =
+            eval(r#"{"stiffness": [[3,0,0],[0,3,0],[0,0,2]], "vertices": [[1,0],[0,1],[-1,0]]}"#)
+                .unwrap();
         assert_eq!(r["q"], json!(2.0));
         // σ = 3, μ_eq = 2 / 1² = 2: rotational.
         assert_eq!(r["limiting"], json!("rotational"));
@@ -342,17 +216,48 @@ mod tests {
 
     #[test]
     fn schema_errors_are_clear() {
-        let e = evaluate(r#"{"vertices": [[0,0]]}"#).unwrap_err();
-        assert!(e.contains("missing"), "{e}");
-        let e = evaluate(r#"{"stiffness": [[1,0],[0,1]], "vertices": [[0,0]]}"#).unwrap_err();
-        assert!(e.contains("expected 3"), "{e}");
-        let e = evaluate(r#"{"stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [[0,0,0]]}"#)
+        let e = eval(r#"{"vertices": [[0,0]]}"#).unwrap_err().to_string();
+        assert!(
+            e.starts_with("k.json: cannot parse document: missing"),
+            "{e}"
+        );
+        let e = eval(r#"{"stiffness": [[1,0],[0,1]], "vertices": [[0,0]]}"#).unwrap_err();
+        assert!(
+            e.to_string().contains("expected 3×3 (planar) or 6×6"),
+            "{e}"
+        );
+        let e =
+            eval(r#"{"stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [[0,0,0]]}"#).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("vertices[0] has shape (3,), expected (2,)"),
+            "{e}"
+        );
+        let e = eval(r#"{"contacts": [{"point": [0,0], "normal": [0,0], "kn": 1}], "vertices": [[0,0],[1,0]]}"#).unwrap_err();
+        assert!(e.to_string().contains("normals[0]"), "{e}");
+        let e = eval(r#"{"contacts": [{"p": [0,0], "n": [0,1]}], "vertices": [[0,0],[1,0]]}"#)
             .unwrap_err();
-        assert!(e.contains("vertices[0]"), "{e}");
-        let e = evaluate(r#"{"contacts": [{"point": [0,0], "normal": [0,0], "kn": 1}], "vertices": [[0,0],[1,0]]}"#).unwrap_err();
-        assert!(e.contains("normals[0]"), "{e}");
-        let e = evaluate(r#"{"stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [], "extra": 1}"#)
+        assert_eq!(
+            e.to_string(),
+            "k.json: cannot parse contacts[0]: kn is missing: the stiffness model needs a normal spring"
+        );
+        let e = eval(r#"{"stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [], "extra": 1}"#)
             .unwrap_err();
-        assert!(e.contains("unknown field"), "{e}");
+        assert!(e.to_string().contains("unknown field `extra`"), "{e}");
+    }
+
+    #[test]
+    fn top_level_springs_are_the_contacts_defaults() {
+        let own = eval(r#"{"contacts": [{"point": [1,0], "normal": [-1,0], "kn": 2, "kt": 0.5}, {"point": [-1,0], "normal": [1,0], "kn": 2, "kt": 0.5}, {"point": [0,1], "normal": [0,-1], "kn": 2, "kt": 0.5}], "vertices": [[1,0],[0,1],[-1,0]]}"#).unwrap();
+        let top = eval(r#"{"kn": 2, "kt": 0.5, "contacts": [{"point": [1,0], "normal": [-1,0]}, {"point": [-1,0], "normal": [1,0]}, {"point": [0,1], "normal": [0,-1]}], "vertices": [[1,0],[0,1],[-1,0]]}"#).unwrap();
+        assert_eq!(own["K"], top["K"]);
+        // kt defaults to 0: no tangential spring
+        let bare = eval(
+            r#"{"kn": 2, "contacts": [{"point": [1,0], "normal": [-1,0]}, {"point": [-1,0], "normal": [1,0]}, {"point": [0,1], "normal": [0,-1]}], "vertices": [[1,0],[0,1],[-1,0]]}"#,
+        );
+        assert!(
+            bare.is_err(),
+            "three frictionless contacts are not definite here"
+        );
     }
 }

@@ -149,3 +149,151 @@ fn demo_zq_hammer_searches_both_criteria_to_the_certified_grid_optimum() {
         assert!(row.contains("16 trials"), "{row}");
     }
 }
+
+#[test]
+fn search_is_the_cores_multi_start_search() {
+    // `graspq mesh search` runs the core's search with every start sampled: the same trials as
+    // `optimize_on_mesh(mesh, models, None, opts)` (and Python's `optimize_grasp(mesh, kinds,
+    // None, ...)`), value for value.
+    use graspq_core::grasp_search::{SearchCriterion, SearchOptions, optimize_on_mesh};
+    use graspq_core::mesh::Mesh;
+    use graspq_core::wrench::ContactModel;
+    let v = json(
+        graspq()
+            .args(["mesh", "search"])
+            .arg(object("cuboid.obj"))
+            .args(["--contacts", "3", "--mu", "0.3", "--starts", "3"])
+            .args([
+                "--max-iter",
+                "6",
+                "--seed",
+                "5",
+                "--criterion",
+                "wm",
+                "--json",
+            ]),
+    );
+    let mesh = Mesh::load(object("cuboid.obj")).unwrap();
+    let opts = SearchOptions {
+        criterion: SearchCriterion::wm(),
+        starts: 3,
+        seed: 5,
+        max_iter: 6,
+        ..Default::default()
+    };
+    let models = [ContactModel::Pcwf { mu: 0.3 }; 3];
+    let r = optimize_on_mesh(&mesh, &models, None, &opts).unwrap();
+    assert_eq!(v["value"].as_f64(), Some(r.best_trial().value));
+    assert_eq!(v["best"].as_u64(), Some(r.best as u64));
+    let hist = v["history"].as_array().unwrap();
+    assert_eq!(hist.len(), r.history.len());
+    for (h, t) in hist.iter().zip(&r.history) {
+        assert_eq!(h["start_value"].as_f64(), Some(t.start_value));
+        assert_eq!(h["value"].as_f64(), Some(t.value));
+        assert_eq!(h["evaluations"].as_u64(), Some(t.evaluations as u64));
+    }
+    for (c, f) in v["contacts"].as_array().unwrap().iter().zip(&r.frames) {
+        let p: Vec<f64> = c["point"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(p, f.r.coords.as_slice());
+    }
+    // the trials differ: every start is its own sample
+    assert_ne!(hist[0]["start_value"], hist[1]["start_value"]);
+}
+
+#[test]
+fn score_reads_the_one_contact_schema() {
+    let f = object("cuboid.obj");
+    let c = scratch("mesh-schema").join("contacts.json");
+    // Top-level defaults and per-contact fields, under either name.
+    let four = r#"[
+        {"point": [30, 15, 0], "normal": [0, -1, 0]}, {"p": [30, -15, 0], "n": [0, 1, 0]},
+        {"point": [-25, 0, 15], "normal": [0, 0, -1], "model": "PCWF", "mu": 0.2},
+        {"point": [-25, 0, -15], "normal": [0, 0, 1]}]"#;
+    std::fs::write(
+        &c,
+        format!(r#"{{"model": "pcwf", "mu": 0.2, "contacts": {four}}}"#),
+    )
+    .unwrap();
+    let a = json(
+        graspq()
+            .args(["mesh", "score"])
+            .arg(&f)
+            .arg(&c)
+            .arg("--json"),
+    );
+    std::fs::write(
+        &c,
+        format!(r#"{{"contact": "pcwf", "mu": 0.2, "grasps": [{four}, {four}]}}"#),
+    )
+    .unwrap();
+    let b = json(
+        graspq()
+            .args(["mesh", "score"])
+            .arg(&f)
+            .arg(&c)
+            .arg("--json"),
+    );
+    assert_eq!(b["scores"][0], a["scores"][0]);
+    assert_eq!(b["scores"][1], a["scores"][0]);
+    // A different μ at one contact changes the score.
+    std::fs::write(
+        &c,
+        format!(
+            r#"{{"mu": 0.2, "contacts": {}}}"#,
+            four.replace(r#""mu": 0.2"#, r#""mu": 0.6"#)
+        ),
+    )
+    .unwrap();
+    let m = json(
+        graspq()
+            .args(["mesh", "score"])
+            .arg(&f)
+            .arg(&c)
+            .arg("--json"),
+    );
+    assert_ne!(m["scores"][0]["w1"], a["scores"][0]["w1"]);
+    // Errors name the contact as the file does.
+    std::fs::write(
+        &c,
+        format!(r#"{{"grasps": [{four}, [{{"point": [1, 0, 15], "normal": [0, 0, 0]}}]]}}"#),
+    )
+    .unwrap();
+    let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
+    assert!(err.contains("normals[1, 0] has norm 0"), "{err}");
+    // mesh score's μ_s defaults to 0: soft fingers need not give it
+    std::fs::write(
+        &c,
+        r#"{"model": "sfcl", "contacts": [{"point": [1, 0, 15], "normal": [0, 0, -1]},
+            {"point": [1, 0, -15], "normal": [0, 0, 1]}]}"#,
+    )
+    .unwrap();
+    let soft = json(
+        graspq()
+            .args(["mesh", "score"])
+            .arg(&f)
+            .arg(&c)
+            .arg("--json"),
+    );
+    assert!(soft["scores"][0]["w1"].as_f64().unwrap().is_finite());
+    std::fs::write(
+        &c,
+        r#"{"kn": 2, "contacts": [{"point": [1, 0, 15], "normal": [0, 0, -1], "kn": 3}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
+    assert!(
+        err.contains("cannot parse contacts[0]: kn and kt are one pair for the whole document"),
+        "{err}"
+    );
+    std::fs::write(&c, r#"{"contacts": [], "grasps": []}"#).unwrap();
+    let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
+    assert!(
+        err.contains("give exactly one of \"contacts\" and \"grasps\""),
+        "{err}"
+    );
+}

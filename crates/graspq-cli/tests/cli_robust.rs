@@ -113,7 +113,10 @@ fn eval_needs_mu_for_frictional_contacts() {
     let err = fails(graspq().arg("eval").arg(&f));
     assert_eq!(
         one_line(&err),
-        "graspq: contacts[1].mu is missing: a \"pcwf\" contact needs it"
+        format!(
+            "graspq: {}: cannot parse contacts[1]: mu is missing: a \"pcwf\" contact needs it",
+            f.display()
+        )
     );
     std::fs::write(
         &f,
@@ -122,7 +125,7 @@ fn eval_needs_mu_for_frictional_contacts() {
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
     assert!(
-        one_line(&err).contains("contacts[0].mu_s is missing"),
+        one_line(&err).contains("cannot parse contacts[0]: mu_s is missing"),
         "{err}"
     );
     std::fs::write(
@@ -133,7 +136,10 @@ fn eval_needs_mu_for_frictional_contacts() {
     let err = fails(graspq().arg("eval").arg(&f));
     assert_eq!(
         one_line(&err),
-        "graspq: contacts[0].model \"PCWF2\" is not known; expected one of \"fpc\", \"pcwf\", \"sfcl\", \"sfce\""
+        format!(
+            "graspq: {}: contacts[0].model \"PCWF2\" is not known; expected one of \"fpc\", \"pcwf\", \"sfcl\", \"sfce\"",
+            f.display()
+        )
     );
     std::fs::write(
         &f,
@@ -175,7 +181,7 @@ fn search_and_fixture_counts_are_limited() {
     );
     assert_eq!(
         one_line(&err),
-        "graspq: criterion \"w3\" is not known; expected one of \"w1\", \"wm\""
+        "graspq: --criterion \"w3\" is not known; expected one of \"w1\", \"wm\", \"q\""
     );
     let err = fails(
         graspq()
@@ -201,8 +207,10 @@ fn search_and_fixture_counts_are_limited() {
         .collect();
     std::fs::write(&f, serde_json::json!({ "vertices": v }).to_string()).unwrap();
     let err = fails(graspq().arg("fixture").arg(&f));
-    assert!(
-        one_line(&err).starts_with("graspq: vertices = 400 exceeds the limit of 311"),
+    assert_eq!(
+        one_line(&err).split_once(": vertices = ").map(|(a, _)| a),
+        Some(format!("graspq: {}", f.display()).as_str()),
         "{err}"
     );
+    assert!(one_line(&err).contains("vertices = 400 exceeds the limit of 311"));
 }

@@ -231,13 +231,10 @@ fn eval_and_bench_reject_bad_tol_with_status_2() {
                 .arg(example("grasp_cuboid.json"))
                 .arg(format!("--tol={bad}")),
         );
-        assert!(
-            err.contains("--tol") && err.contains("tol[0] must be in (0, 1)"),
-            "{bad}: {err}"
-        );
+        assert!(err.contains("--tol must be in (0, 1)"), "{bad}: {err}");
     }
     let err = fails(graspq().args(["bench", "--count", "3", "--contacts", "4", "--tol", "0"]));
-    assert!(err.contains("tol[0] must be in (0, 1)"), "{err}");
+    assert!(err.contains("--tol must be in (0, 1)"), "{err}");
 }
 
 #[test]
@@ -271,4 +268,77 @@ fn bench_reports_the_tol_used() {
     // and the default is the core's
     let s = ok(graspq().args(["bench", "--count", "2", "--contacts", "4", "--repeats", "1"]));
     assert!(s.contains("tol 1e-10"), "{s}");
+}
+
+#[test]
+fn eval_reads_the_one_contact_schema() {
+    let f = scratch("wrench-schema").join("grasp.json");
+    // `p`/`n` are read as `point`/`normal`; top-level `model` and `mu` are the contacts'
+    // defaults: the same grasp as examples/grasp_cuboid.json.
+    std::fs::write(
+        &f,
+        r#"{"model": "pcwf", "mu": 0.2, "cone_edges": 4, "contacts": [
+            {"p": [40, 15, 0], "n": [0, -1, 0]}, {"p": [40, -15, 0], "n": [0, 1, 0]},
+            {"point": [-40, 0, 15], "normal": [0, 0, -1]}, {"point": [-40, 0, -15], "normal": [0, 0, 1]}]}"#,
+    )
+    .unwrap();
+    let a = json(graspq().arg("eval").arg(&f).arg("--json"));
+    let b = json(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .arg("--json"),
+    );
+    assert_eq!(a["distances"], b["distances"]);
+    // Planar contacts have no tangent and no soft fingers; names are checked per contact.
+    std::fs::write(
+        &f,
+        r#"{"contacts": [{"point": [1, 0], "normal": [-1, 0], "model": "fpc", "tangent": [0, 1]}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().arg("eval").arg(&f));
+    assert!(
+        err.contains("contacts[0].tangent has shape (2,), expected none"),
+        "{err}"
+    );
+    std::fs::write(
+        &f,
+        r#"{"contacts": [{"point": [1, 0], "normal": [-1, 0], "model": "sfce", "mu": 0.5, "mu_s": 0.1}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().arg("eval").arg(&f));
+    assert!(
+        err.contains("contacts[0].model \"sfce\" is not known; expected one of \"fpc\", \"pcwf\""),
+        "{err}"
+    );
+    std::fs::write(
+        &f,
+        r#"{"criteria": ["w1", "w2"], "contacts": [{"point": [1, 0], "normal": [-1, 0], "model": "fpc"}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().arg("eval").arg(&f));
+    assert!(err.contains("criteria[1] \"w2\" is not known"), "{err}");
+    std::fs::write(
+        &f,
+        r#"{"contacts": [{"point": [1, 0, 0, 0], "normal": [-1, 0, 0, 0]}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().arg("eval").arg(&f));
+    assert!(
+        err.contains("contacts[0].point has shape (4,), expected (2,) or (3,)"),
+        "{err}"
+    );
+    std::fs::write(
+        &f,
+        r#"{"contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0], "mu": "x"}]}"#,
+    )
+    .unwrap();
+    let err = fails(graspq().arg("eval").arg(&f));
+    assert!(
+        err.starts_with(&format!(
+            "graspq: {}: invalid JSON at line 1, column ",
+            f.display()
+        )),
+        "{err}"
+    );
 }

@@ -1,40 +1,21 @@
 //! LBR section V, Examples 2–6: optimal three- and four-finger frictionless fixtures, each a
 //! paper-vs-computed table row and an SVG picture (the paper's Figs. 5–8). Units: `b = 1`,
 //! `k = 1`, `f_T = 1`, point fingers, except where a row says otherwise.
-use graspq_core::fixture::{self as fx, Fixture};
+use crate::error::{Result, write_text};
+use graspq_core::fixture::{self as fx, Fixture, lbr_example2_polygon, lbr_example4_quadrilateral};
 use graspq_core::geometry::Polygon;
 use nalgebra::Point2;
 use std::path::Path;
 
-/// Example 2's polygon: convex hull a regular hexagon of side `b = 1`; edges 0, 4, 6 alternate
-/// hexagon edges; edges 1, 5, 9 lie on the other three (1 and 9 only their quarter next to the top
-/// vertices, the rest cut away by notches), so the second triplet's strip region misses the centre.
-pub fn example2_polygon() -> Polygon {
-    let s3 = 3f64.sqrt();
-    Polygon::from_rows(&[
-        [0.5, s3 / 2.0],
-        [-0.5, s3 / 2.0],
-        [-0.625, 3.0 * s3 / 8.0],
-        [-0.375, s3 / 8.0],
-        [-1.0, 0.0],
-        [-0.5, -s3 / 2.0],
-        [0.5, -s3 / 2.0],
-        [1.0, 0.0],
-        [0.375, s3 / 8.0],
-        [0.625, 3.0 * s3 / 8.0],
-    ])
-    .expect("a simple polygon")
-}
-
-fn solve(p: &Polygon, fingers: fx::FingerCount, k: f64) -> Result<Fixture, String> {
+fn solve(p: &Polygon, fingers: fx::FingerCount, k: f64) -> Result<Fixture> {
     let o = fx::FixtureOptions {
         stiffness: vec![k],
         ..fx::FixtureOptions::new(fingers)
     };
-    fx::optimal_fixture(p, &o).map_err(|e| e.to_string())
+    Ok(fx::optimal_fixture(p, &o)?)
 }
 
-fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Result<(), String> {
+fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Result<()> {
     outln!(
         "  {example:<10} {what:<44} {paper:>18} {computed:>18}  {}",
         if ok { "ok" } else { "DIFFERS" }
@@ -42,10 +23,8 @@ fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Re
     Ok(())
 }
 
-fn picture(out: &Path, name: &str, f: &Fixture, title: &str) -> Result<(), String> {
-    let path = out.join(name);
-    std::fs::write(&path, fx::fixture_svg(f, title))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+fn picture(out: &Path, name: &str, f: &Fixture, title: &str) -> Result<()> {
+    write_text(&out.join(name), &fx::fixture_svg(f, title))
 }
 
 fn combo<'a>(f: &'a Fixture, edges: &[usize]) -> Option<&'a fx::FixtureGrasp> {
@@ -56,7 +35,7 @@ fn combo<'a>(f: &'a Fixture, edges: &[usize]) -> Option<&'a fx::FixtureGrasp> {
 }
 
 /// Prints the rows and writes `lbr_example{2..6}*.svg` into `out`.
-pub fn run(out: &Path) -> Result<(), String> {
+pub fn run(out: &Path) -> Result<()> {
     let s3 = 3f64.sqrt();
     outln!();
     outln!("LBR section V — optimal frictionless fixtures of polygons (b = 1, k = 1, f_T = 1)");
@@ -69,7 +48,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     );
 
     // Example 2 (k = 10 so that σ = 15 ≫ μ_eq and eq. 11 holds).
-    let f = solve(&example2_polygon(), fx::FingerCount::Three, 10.0)?;
+    let f = solve(&lbr_example2_polygon(1.0)?, fx::FingerCount::Three, 10.0)?;
     let a = combo(&f, &[0, 4, 6]).ok_or("Example 2: triplet (0, 4, 6) missing")?;
     let b = combo(&f, &[1, 5, 9]).ok_or("Example 2: triplet (1, 5, 9) missing")?;
     row(
@@ -114,8 +93,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     picture(out, "lbr_example2.svg", &f, "LBR Example 2 (Fig. 5)")?;
 
     // Example 3: triangles.
-    let acute =
-        Polygon::from_rows(&[[0.0, 0.0], [4.0, 0.0], [1.5, 3.0]]).map_err(|e| e.to_string())?;
+    let acute = Polygon::from_rows(&[[0.0, 0.0], [4.0, 0.0], [1.5, 3.0]])?;
     let f = solve(&acute, fx::FingerCount::Three, 1.0)?;
     let (p0, _) = acute.geometric_center();
     let g = f.grasp().ok_or("Example 3a: no grasp")?;
@@ -132,8 +110,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         &f,
         "LBR Example 3, acute triangle (Fig. 6a)",
     )?;
-    let obtuse =
-        Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.1, 0.1]]).map_err(|e| e.to_string())?;
+    let obtuse = Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.1, 0.1]])?;
     let f = solve(&obtuse, fx::FingerCount::Three, 1.0)?;
     let g = f.grasp().ok_or("Example 3b: no grasp")?;
     row(
@@ -149,8 +126,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         &f,
         "LBR Example 3, obtuse triangle (Fig. 6b)",
     )?;
-    let worse =
-        Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.1, 0.05]]).map_err(|e| e.to_string())?;
+    let worse = Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.1, 0.05]])?;
     let f = solve(&worse, fx::FingerCount::Three, 1.0)?;
     let g = f.grasp().ok_or("Example 3c: no grasp")?;
     let rule = Point2::new(0.5, -0.75);
@@ -181,8 +157,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     )?;
 
     // Example 4: the quadrilateral, four fingers.
-    let quad = Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.7, 0.6], [0.15, 0.45]])
-        .map_err(|e| e.to_string())?;
+    let quad = lbr_example4_quadrilateral(1.0)?;
     let f = solve(&quad, fx::FingerCount::Four, 1.0)?;
     let g = f.grasp().ok_or("Example 4: no grasp")?;
     // The paper prints three decimals: a row is ok when the computed value rounds to them.
@@ -212,8 +187,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     picture(out, "lbr_example4.svg", &f, "LBR Example 4 (Fig. 7)")?;
 
     // Example 5: rectangle 2a × 2b (a = 2, b = 1).
-    let rect = Polygon::from_rows(&[[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])
-        .map_err(|e| e.to_string())?;
+    let rect = Polygon::from_rows(&[[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]])?;
     let f = solve(&rect, fx::FingerCount::Four, 1.0)?;
     let g = f.grasp().ok_or("Example 5: no grasp")?;
     let at_ends = g.fingers.iter().all(|x| {
@@ -237,8 +211,7 @@ pub fn run(out: &Path) -> Result<(), String> {
     picture(out, "lbr_example5.svg", &f, "LBR Example 5 (Fig. 8a)")?;
 
     // Example 6: equilateral triangle.
-    let tri = Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.5, s3 / 2.0]])
-        .map_err(|e| e.to_string())?;
+    let tri = Polygon::from_rows(&[[0.0, 0.0], [1.0, 0.0], [0.5, s3 / 2.0]])?;
     let f = solve(&tri, fx::FingerCount::Four, 1.0)?;
     let g = f.grasp().ok_or("Example 6: no grasp")?;
     let centre = Point2::new(0.5, s3 / 6.0);

@@ -1,5 +1,7 @@
 //! `graspq demo`: the embedded examples of both papers, each in its own file. Every section
 //! prints a paper-vs-computed table and may write SVG pictures into the output folder.
+use crate::error::Result;
+use graspq_core::GraspqError;
 use std::path::PathBuf;
 
 pub mod lbr_example1;
@@ -19,9 +21,8 @@ pub struct Args {
 }
 
 /// Runs every demo section in order.
-pub fn run(args: Args) -> Result<(), String> {
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+pub fn run(args: Args) -> Result<()> {
+    std::fs::create_dir_all(&args.out).map_err(|e| GraspqError::io(&args.out, "create", &e))?;
     outln!("graspq demo — pictures go to {}/", args.out.display());
     let want = |name: &str| args.only.as_deref().is_none_or(|o| name.contains(o));
     if want("lbr_example1") {

@@ -6,62 +6,35 @@
 //! With the invariant `G_i` (eqs. 28–32) the grasp depends on `s1 + s2` only: changing `s1 − s2`
 //! translates all four contacts together, and Theorem 1 makes `d` invariant under that frame
 //! change. The grid is therefore computed once per distinct `s1 + s2` (41 values) and filled in.
-use graspq_core::wrench as w;
-use nalgebra::Vector3;
-
-/// Contact tangent orientation for the linearised cones.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Tangents {
-    /// First tangent along the cuboid's long axis x (cone edges along ±x and the facet's other axis).
-    Axis,
-    /// First tangent at 45° to the long axis.
-    Diagonal,
-}
+use crate::error::{Result, write_text};
+use graspq_core::wrench::{self as w, CuboidTangents as Tangents, zq_cuboid_grasp};
 
 /// The grasp at `(s1, s2)` in mm.
-pub fn grasp(s1: f64, s2: f64, tangents: Tangents) -> w::SpatialGrasp {
-    let mu = 0.2;
-    let t = |n: Vector3<f64>| -> Vector3<f64> {
-        let x = Vector3::x();
-        match tangents {
-            Tangents::Axis => x,
-            Tangents::Diagonal => (x + n.cross(&x)).normalize(),
-        }
-    };
-    let c = |p: Vector3<f64>, n: Vector3<f64>| {
-        w::SpatialContact::new(p, n, w::ContactModel::Pcwf { mu }, Some(t(n)))
-            .expect("valid contact")
-    };
-    let cs = vec![
-        c(Vector3::new(s1, 15.0, 0.0), Vector3::new(0.0, -1.0, 0.0)),
-        c(Vector3::new(s1, -15.0, 0.0), Vector3::new(0.0, 1.0, 0.0)),
-        c(Vector3::new(-s2, 0.0, 15.0), Vector3::new(0.0, 0.0, -1.0)),
-        c(Vector3::new(-s2, 0.0, -15.0), Vector3::new(0.0, 0.0, 1.0)),
-    ];
-    w::SpatialGrasp::new(cs, w::TorqueFrame::Invariant).expect("valid grasp")
+pub fn grasp(s1: f64, s2: f64, tangents: Tangents) -> Result<w::SpatialGrasp> {
+    Ok(zq_cuboid_grasp(s1, s2, tangents)?)
 }
 
 /// 21 × 21 grids (`grid[i][j]` at `s1 = 2i`, `s2 = 2j` mm) of `w1` and `wm` with the given cone,
 /// computed once per distinct `s1 + s2` (module docs).
-pub fn grids(tangents: Tangents, cone: w::Cone) -> [Vec<Vec<f64>>; 2] {
+pub fn grids(tangents: Tangents, cone: w::Cone) -> Result<[Vec<Vec<f64>>; 2]> {
     let o = w::DistanceOptions {
         cone,
         ..Default::default()
     };
     let by_sum: Vec<[f64; 2]> = (0..41)
         .map(|k| {
-            let g = grasp(2.0 * k as f64, 0.0, tangents);
-            [
+            let g = grasp(2.0 * k as f64, 0.0, tangents)?;
+            Ok([
                 g.distance_with(w::Criterion::W1, &o).d,
                 g.distance_with(w::Criterion::WM, &o).d,
-            ]
+            ])
         })
-        .collect();
-    std::array::from_fn(|v| {
+        .collect::<Result<_>>()?;
+    Ok(std::array::from_fn(|v| {
         (0..21)
             .map(|i| (0..21).map(|j| by_sum[i + j][v]).collect())
             .collect()
-    })
+    }))
 }
 
 fn argmin(g: &[Vec<f64>]) -> (usize, usize, f64) {
@@ -89,11 +62,11 @@ pub fn mean_difference(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 }
 
 /// Prints the paper-vs-computed table and writes the grid as CSV.
-pub fn run(out: &std::path::Path) -> Result<(), String> {
+pub fn run(out: &std::path::Path) -> Result<()> {
     outln!("\n== ZQ Example 1: cuboid 80x30x30 mm, 4 PCwF (mu = 0.2), 21x21 grid of (s1, s2) ==");
-    let [w1, wm] = grids(Tangents::Axis, w::Cone::Exact); // exact cones: tangents do not matter
+    let [w1, wm] = grids(Tangents::Axis, w::Cone::Exact)?; // exact cones: tangents do not matter
     let lin = w::Cone::Linearised { edges: 4 };
-    let [l1, lm] = grids(Tangents::Axis, lin);
+    let [l1, lm] = grids(Tangents::Axis, lin)?;
     let (i1, j1, v1) = argmin(&w1);
     let (im, jm, vm) = argmin(&wm);
     outln!("{:<46} {:>16} {:>22}", "quantity", "paper", "computed");
@@ -143,7 +116,7 @@ pub fn run(out: &std::path::Path) -> Result<(), String> {
         "1.01 N·mm",
         format!("{dlm:.3} N·mm")
     );
-    let [d1, dm] = grids(Tangents::Diagonal, lin);
+    let [d1, dm] = grids(Tangents::Diagonal, lin)?;
     outln!(
         "{:<46} {:>16} {:>22}",
         "mean |exact - 4-sided|, W_c^1 (tangent 45°)",
@@ -171,7 +144,7 @@ pub fn run(out: &std::path::Path) -> Result<(), String> {
             ));
         }
     }
-    std::fs::write(&path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    write_text(&path, &csv)?;
     outln!("grid written to {}", path.display());
     Ok(())
 }

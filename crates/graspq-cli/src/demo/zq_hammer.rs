@@ -4,22 +4,15 @@
 //! C4–C5 soft fingers (linear model, μ = 0.2, μ_s = 0.4 mm) with (α4, β4) ∈ [40,120]×[0,π] and
 //! (α5, β5) ∈ [40,120]×[π,2π]. The search minimises the certified `d(0, W_c^1)`, then
 //! `d(0, W_c^M)` from that optimum (the paper found the same grasp optimal for both).
+use crate::error::Result;
 use graspq_core::grasp_search::{
-    ParamContact, SearchCriterion, SearchOptions, SearchResult, optimize_parametric,
+    SearchCriterion, SearchOptions, SearchResult, optimize_parametric,
 };
 use std::path::Path;
 
 use graspq_core::grasp_search::{ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer as hammer};
 
-/// The search's start: the centre of every contact's parameter box — C1–C3 at their fixed
-/// parameters, C4 at (80, π/2), C5 at (80, 3π/2).
-fn box_centre(h: &[ParamContact]) -> Vec<f64> {
-    h.iter()
-        .flat_map(|c| c.bounds.iter().map(|&(lo, hi)| 0.5 * (lo + hi)))
-        .collect()
-}
-
-fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String> {
+fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<()> {
     let b = r.best_trial();
     outln!(
         "  {name:<10} {paper:>9.4} {:>10.4}   α4={:.1} β4={:.3} α5={:.1} β5={:.3}   {} trials, {:.3} s/trial",
@@ -35,11 +28,10 @@ fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String
 }
 
 /// Runs the hammer search and prints paper vs computed.
-pub fn run(_out: &Path) -> Result<(), String> {
+pub fn run(_out: &Path) -> Result<()> {
     outln!("\nZQ Example 2 — hammer grasp search (certified d, minimised over C4, C5)");
     outln!("  {:<10} {:>9} {:>10}", "criterion", "paper", "graspq");
     let h = hammer();
-    let x0 = box_centre(&h);
     let w1 = SearchOptions {
         criterion: SearchCriterion::w1(),
         starts: 16,
@@ -48,7 +40,9 @@ pub fn run(_out: &Path) -> Result<(), String> {
         ..Default::default()
     };
     let t = std::time::Instant::now();
-    let r1 = optimize_parametric(&h, &x0, &w1).map_err(|e| e.to_string())?;
+    // from the centre of every contact's parameter box: C1–C3 at their fixed parameters, C4 at
+    // (80, π/2), C5 at (80, 3π/2)
+    let r1 = optimize_parametric(&h, None, &w1)?;
     row(
         "d(W_c^1)",
         ZQ_HAMMER_PAPER_W1,
@@ -62,7 +56,7 @@ pub fn run(_out: &Path) -> Result<(), String> {
         ..w1
     };
     let t = std::time::Instant::now();
-    let rm = optimize_parametric(&h, &r1.best_trial().params, &wm).map_err(|e| e.to_string())?;
+    let rm = optimize_parametric(&h, Some(&r1.best_trial().params), &wm)?;
     row(
         "d(W_c^M)",
         ZQ_HAMMER_PAPER_WM,
