@@ -151,7 +151,7 @@ pub fn array<'py>(py: Python<'py>, shape: &[usize], data: Vec<f64>) -> Bound<'py
 }
 
 /// A 1-D numpy array.
-pub fn vec1<'py>(py: Python<'py>, data: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
+pub fn vec1<'py, T: Element>(py: Python<'py>, data: Vec<T>) -> Bound<'py, PyArray1<T>> {
     Array1::from_vec(data).into_pyarray(py)
 }
 

@@ -2,13 +2,13 @@
 //! search runs with the GIL released, on all cores, and Ctrl-C interrupts it.
 use crate::convert::{Int, dense, points_of, rows, shape_error, stack, vec1};
 use crate::errors::py;
+use crate::legacy::deprecated_item;
 use crate::run::interruptible;
 use graspq_core::fixture::{self as fx, Fixture, FixtureFinger};
 use graspq_core::geometry::Polygon;
 use nalgebra::{Point2, Vector2};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
 
 /// The optimal fixture of a polygon: the best grasp over every admissible edge combination, and
 /// the per-combination table. When no combination admits a stable grasp, `found` is False, `q`
@@ -105,7 +105,9 @@ impl PyFixture {
     /// Principal translational stiffnesses (σ1 ≤ σ2); None if not found.
     #[getter]
     fn sigma<'py>(&self, py_: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.grasp().map(|g| vec1(py_, g.sigma.to_vec()))
+        self.inner
+            .grasp()
+            .map(|g| vec1(py_, g.sigma.as_slice().to_vec()))
     }
 
     /// Principal rotational stiffness μ; 0 if not found.
@@ -146,37 +148,12 @@ impl PyFixture {
         stack(py_, r.iter().map(|p| p.coords))
     }
 
-    /// One dict per admissible edge combination, best first: edges, q, status, sigma_min,
-    /// mu_eq, q_upper, center, points, intervals.
+    /// One `FixtureRow` per admissible edge combination, best first.
     #[getter]
-    fn table<'py>(&self, py_: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        let out = PyList::empty(py_);
-        for c in &self.inner.combinations {
-            let d = PyDict::new(py_);
-            d.set_item("edges", c.edges.clone())?;
-            d.set_item("q", c.q())?;
-            d.set_item("status", c.status.as_str())?;
-            d.set_item("sigma_min", c.sigma_min)?;
-            d.set_item("intervals", c.intervals.clone())?;
-            match &c.grasp {
-                Some(g) => {
-                    d.set_item("mu_eq", g.mu_eq)?;
-                    d.set_item("q_upper", g.q_upper)?;
-                    d.set_item("center", (g.center.x, g.center.y))?;
-                    let pts: Vec<(f64, f64)> =
-                        g.fingers.iter().map(|f| (f.point.x, f.point.y)).collect();
-                    d.set_item("points", pts)?;
-                }
-                None => {
-                    d.set_item("mu_eq", py_.None())?;
-                    d.set_item("q_upper", 0.0)?;
-                    d.set_item("center", py_.None())?;
-                    d.set_item("points", PyList::empty(py_))?;
-                }
-            }
-            out.append(d)?;
-        }
-        Ok(out)
+    fn table(&self) -> Vec<PyFixtureRow> {
+        (self.inner.combinations.iter())
+            .map(|c| PyFixtureRow { inner: c.clone() })
+            .collect()
     }
 
     /// The picture (SVG text): polygon, fingers, normals meeting at the centre, region S, the
@@ -198,6 +175,95 @@ impl PyFixture {
             self.edges(),
             self.inner.status(),
             self.inner.gap
+        )
+    }
+}
+
+/// One admissible edge combination of an optimal-fixture search (a row of
+/// `FixtureResult.table`): its best grasp's quality `Q = min(σ1, σ2, μ_eq)` (LBR Definition 2)
+/// and where the search ended.
+#[pyclass(module = "graspq", name = "FixtureRow", frozen)]
+struct PyFixtureRow {
+    inner: fx::Combination,
+}
+
+/// The field names of `FixtureRow` (the keys of the dicts `table` returned before).
+const ROW_KEYS: &[&str] = &[
+    "edges",
+    "q",
+    "status",
+    "sigma_min",
+    "mu_eq",
+    "q_upper",
+    "center",
+    "points",
+    "intervals",
+];
+
+#[pymethods]
+impl PyFixtureRow {
+    /// The edge of each finger (an edge appears twice when two fingers share it).
+    #[getter]
+    fn edges(&self) -> Vec<usize> {
+        self.inner.edges.clone()
+    }
+    /// `Q` of the combination's best grasp (Definition 2); 0 when it has none.
+    #[getter]
+    fn q(&self) -> f64 {
+        self.inner.q()
+    }
+    /// "optimal", "supremum on boundary", "no equilibrium" or "unstable".
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.inner.status.as_str()
+    }
+    /// `σ_min` of `Σ k_i n_i n_iᵀ` (constant on the combination; an upper bound of its `Q`).
+    #[getter]
+    fn sigma_min(&self) -> f64 {
+        self.inner.sigma_min
+    }
+    /// `μ_eq = μ / ρ_max²` (eq. 8) of the best grasp; None when it has none.
+    #[getter]
+    fn mu_eq(&self) -> Option<f64> {
+        self.inner.grasp.as_ref().map(|g| g.mu_eq)
+    }
+    /// The certified upper bound of `Q` on the combination (= `q` for three fingers); 0 when
+    /// it has no grasp.
+    #[getter]
+    fn q_upper(&self) -> f64 {
+        self.inner.grasp.as_ref().map_or(0.0, |g| g.q_upper)
+    }
+    /// The concurrency point (three fingers) or centre of compliance (four) `(2,)`; None when
+    /// it has no grasp.
+    #[getter]
+    fn center<'py>(&self, py_: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.inner.grasp.as_ref().map(|g| pt(py_, &g.center))
+    }
+    /// The fingers' contact points `(fingers, 2)`; `(0, 2)` when it has no grasp.
+    #[getter]
+    fn points<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let fingers = self
+            .inner
+            .grasp
+            .as_ref()
+            .map_or(&[][..], |g| &g.fingers[..]);
+        stack(py_, fingers.iter().map(|f| f.point.coords))
+    }
+    /// The arc-length interval `(lo, hi)` each finger was allowed on (reachable pieces).
+    #[getter]
+    fn intervals(&self) -> Vec<(f64, f64)> {
+        self.inner.intervals.clone()
+    }
+    /// `row["q"]`, deprecated: use the attribute `row.q` (removed in the next release).
+    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        deprecated_item(slf.as_any(), "FixtureRow", key, ROW_KEYS)
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "FixtureRow(edges={:?}, q={}, status='{}')",
+            self.inner.edges,
+            self.inner.q(),
+            self.inner.status.as_str()
         )
     }
 }
@@ -260,6 +326,7 @@ fn optimal_fixture(
 /// Adds the fixture functions and classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyFixture>()?;
+    m.add_class::<PyFixtureRow>()?;
     m.add_function(wrap_pyfunction!(optimal_fixture, m)?)?;
     Ok(())
 }

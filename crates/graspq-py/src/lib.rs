@@ -7,8 +7,12 @@ use pyo3::prelude::*;
 mod convert;
 mod errors;
 mod fixture;
+mod legacy;
 mod mesh;
+mod primitive;
 mod run;
+mod score;
+mod search;
 mod stiffness;
 mod wrench;
 
@@ -19,6 +23,9 @@ fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     fixture::register(m)?;
     mesh::register(m)?;
+    primitive::register(m)?;
+    score::register(m)?;
+    search::register(m)?;
     stiffness::register(m)?;
     wrench::register(m)?;
     Ok(())

@@ -268,7 +268,10 @@ impl PyPrincipal {
     }
 }
 
-/// Principal stiffnesses of `K` (3×3 or 6×6).
+/// Principal stiffnesses of `K` (3×3 planar or 6×6 spatial; LBR Definition 1): `σ = eig K11`,
+/// `μ = eig K_V` with `K_V = K22 − K12ᵀ K11⁻¹ K12`, the rotational screws `v_i = −K11⁻¹ K12 ω_i`
+/// (section III-B), the planar centre of compliance (eq. 7) and the energy-ellipsoid semi-axes
+/// (section III-C).
 #[pyfunction]
 #[pyo3(signature = (K))]
 #[allow(non_snake_case)]
@@ -279,7 +282,7 @@ fn principal_stiffness(K: &Bound<'_, PyAny>) -> PyResult<PyPrincipal> {
             let ax = p.energy_semi_axes();
             PyPrincipal {
                 dim: 2,
-                sigma: p.sigma.to_vec(),
+                sigma: p.sigma.as_slice().to_vec(),
                 sigma_directions: flat(p.sigma_directions),
                 mu: vec![p.mu],
                 omega: vec![1.0],
@@ -287,10 +290,10 @@ fn principal_stiffness(K: &Bound<'_, PyAny>) -> PyResult<PyPrincipal> {
                 pitch: vec![0.0],
                 axis_point: vec![p.center.x, p.center.y],
                 semi_axes: [
-                    ax.twist_translation.to_vec(),
-                    ax.twist_rotation.to_vec(),
-                    ax.wrench_force.to_vec(),
-                    ax.wrench_torque.to_vec(),
+                    ax.twist_translation.as_slice().to_vec(),
+                    ax.twist_rotation.as_slice().to_vec(),
+                    ax.wrench_force.as_slice().to_vec(),
+                    ax.wrench_torque.as_slice().to_vec(),
                 ],
             }
         }
@@ -299,18 +302,18 @@ fn principal_stiffness(K: &Bound<'_, PyAny>) -> PyResult<PyPrincipal> {
             let ax = p.energy_semi_axes();
             PyPrincipal {
                 dim: 3,
-                sigma: p.sigma.to_vec(),
+                sigma: p.sigma.as_slice().to_vec(),
                 sigma_directions: flat(p.sigma_directions),
-                mu: p.mu.to_vec(),
+                mu: p.mu.as_slice().to_vec(),
                 omega: flat(p.omega),
                 v: flat(p.v),
-                pitch: p.pitch.to_vec(),
+                pitch: p.pitch.as_slice().to_vec(),
                 axis_point: flat(p.axis_point.map(|q| q.coords)),
                 semi_axes: [
-                    ax.twist_translation.to_vec(),
-                    ax.twist_rotation.to_vec(),
-                    ax.wrench_force.to_vec(),
-                    ax.wrench_torque.to_vec(),
+                    ax.twist_translation.as_slice().to_vec(),
+                    ax.twist_rotation.as_slice().to_vec(),
+                    ax.wrench_force.as_slice().to_vec(),
+                    ax.wrench_torque.as_slice().to_vec(),
                 ],
             }
         }
@@ -385,8 +388,9 @@ impl PyQuality {
     }
 }
 
-/// `Q` of the grasp with stiffness `K` holding the object with `vertices` ((n, 2) or (n, 3),
-/// in the frame of `K`).
+/// The stiffness quality `Q = min(σ_min, μ_eq,min)` (LBR Definition 2) of the grasp with
+/// stiffness `K` holding the object with `vertices` ((n, 2) or (n, 3), in the frame of `K`):
+/// `μ_eq = μ / ρ_max²` (eq. 8) in the plane, `μ_i / (ρ_max,i² + pitch_i²)` (eq. 9) in space.
 #[pyfunction]
 #[pyo3(signature = (K, vertices))]
 #[allow(non_snake_case)]
@@ -398,7 +402,7 @@ fn stiffness_quality(K: &Bound<'_, PyAny>, vertices: &Bound<'_, PyAny>) -> PyRes
             PyQuality {
                 dim: 2,
                 q: q.q,
-                sigma: q.sigma.to_vec(),
+                sigma: q.sigma.as_slice().to_vec(),
                 mu: vec![q.mu],
                 mu_eq: vec![q.mu_eq],
                 rho_max: vec![q.rho_max],
@@ -414,11 +418,11 @@ fn stiffness_quality(K: &Bound<'_, PyAny>, vertices: &Bound<'_, PyAny>) -> PyRes
             PyQuality {
                 dim: 3,
                 q: q.q,
-                sigma: q.sigma.to_vec(),
-                mu: q.mu.to_vec(),
-                mu_eq: q.mu_eq.to_vec(),
-                rho_max: q.rho_max.to_vec(),
-                pitch: q.pitch.to_vec(),
+                sigma: q.sigma.as_slice().to_vec(),
+                mu: q.mu.as_slice().to_vec(),
+                mu_eq: q.mu_eq.as_slice().to_vec(),
+                rho_max: q.rho_max.as_slice().to_vec(),
+                pitch: q.pitch.as_slice().to_vec(),
                 axis_point: flat(q.axis_point.map(|p| p.coords)),
                 limiting: q.limiting.as_str(),
                 farthest_vertex: q.farthest_vertex.to_vec(),

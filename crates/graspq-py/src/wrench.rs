@@ -8,7 +8,6 @@ use graspq_core::wrench as w;
 use nalgebra::{Vector2, Vector3};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use std::str::FromStr;
 
 #[derive(Clone)]
 enum AnyContact {
@@ -26,7 +25,7 @@ pub struct PyContact {
 fn make(
     p: &Bound<'_, PyAny>,
     n: &Bound<'_, PyAny>,
-    kind: w::BatchContact,
+    kind: w::ContactKind,
     mu: f64,
     mu_s: f64,
     tangent: Option<&Bound<'_, PyAny>>,
@@ -54,13 +53,7 @@ fn make(
                     &[2],
                 ));
             }
-            let model = match kind {
-                w::BatchContact::Fpc => w::PlanarModel::Fpc,
-                w::BatchContact::Pcwf => w::PlanarModel::Pcwf { mu },
-                w::BatchContact::Sfcl | w::BatchContact::Sfce => {
-                    return Err(shape_error("p", "(3,) for soft-finger contacts", &[2]));
-                }
-            };
+            let model = py(kind.planar_model(mu))?;
             let c = py(w::PlanarContact::new_indexed(
                 0,
                 Vector2::from_column_slice(&p),
@@ -85,7 +78,7 @@ impl PyContact {
         n: &Bound<'_, PyAny>,
         tangent: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        make(p, n, w::BatchContact::Fpc, 0.0, 0.0, tangent)
+        make(p, n, w::ContactKind::Fpc, 0.0, 0.0, tangent)
     }
 
     /// Point contact with Coulomb friction `mu` (eq. 2).
@@ -97,7 +90,7 @@ impl PyContact {
         mu: f64,
         tangent: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        make(p, n, w::BatchContact::Pcwf, mu, 0.0, tangent)
+        make(p, n, w::ContactKind::Pcwf, mu, 0.0, tangent)
     }
 
     /// Soft finger, linear torsion model (eq. 3); `mu_s` is a length.
@@ -110,7 +103,7 @@ impl PyContact {
         mu_s: f64,
         tangent: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        make(p, n, w::BatchContact::Sfcl, mu, mu_s, tangent)
+        make(p, n, w::ContactKind::Sfcl, mu, mu_s, tangent)
     }
 
     /// Soft finger, elliptic torsion model (eq. 4); `mu_s` is a length.
@@ -123,7 +116,7 @@ impl PyContact {
         mu_s: f64,
         tangent: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        make(p, n, w::BatchContact::Sfce, mu, mu_s, tangent)
+        make(p, n, w::ContactKind::Sfce, mu, mu_s, tangent)
     }
 
     /// Contact position.
@@ -157,16 +150,8 @@ impl PyContact {
     #[getter]
     fn model(&self) -> &'static str {
         match &self.inner {
-            AnyContact::Spatial(c) => match c.model {
-                w::ContactModel::Fpc => "fpc",
-                w::ContactModel::Pcwf { .. } => "pcwf",
-                w::ContactModel::Sfcl { .. } => "sfcl",
-                w::ContactModel::Sfce { .. } => "sfce",
-            },
-            AnyContact::Planar(c) => match c.model {
-                w::PlanarModel::Fpc => "fpc",
-                w::PlanarModel::Pcwf { .. } => "pcwf",
-            },
+            AnyContact::Spatial(c) => c.model.kind().name(),
+            AnyContact::Planar(c) => c.model.kind().name(),
         }
     }
 
@@ -338,7 +323,9 @@ impl PyGrasp {
         Ok(PyGrasp { inner })
     }
 
-    /// `d(0, W_c^1)` (`"w1"`) or `d(0, W_c^M)` (`"wm"`), exact cones unless `cone_edges` is given.
+    /// The signed distance `d(0, W_c^1)` (`"w1"`) or `d(0, W_c^M)` (`"wm"`) of ZQ eqs. 36–37:
+    /// `max` over unit `u` of the objective of eq. 38 or 39–40 (negative: force closure), with
+    /// exact cones unless `cone_edges` is given (N-sided pyramids, eq. 48).
     ///
     /// `tol` (in (0, 1); None = 1e-10) is the relative width of the certificate at which the
     /// global search stops: `bound - d <= tol * |d|` when `certified`. With exact cones the
@@ -353,7 +340,7 @@ impl PyGrasp {
         cone_edges: Option<Int>,
         tol: Option<f64>,
     ) -> PyResult<PyDistance> {
-        let crit = py(w::Criterion::from_str(criterion))?;
+        let crit: w::Criterion = py(criterion.parse())?;
         let o = opts(cone_edges, tol)?;
         Ok(match &self.inner {
             AnyGrasp::Spatial(g) => to_py(py_.detach(|| g.distance_with(crit, &o))),
@@ -361,7 +348,8 @@ impl PyGrasp {
         })
     }
 
-    /// The objective `q(u)` of eq. 36/37 and its gradient (eqs. 46–47).
+    /// The objective `q(u)` at any `u` — `q_{W_c^1}` (ZQ eq. 38) or `q_{W_c^M}` (eqs. 39–40, `O(m)`
+    /// form) — and its (super)gradient (eqs. 46–47).
     #[pyo3(signature = (u, criterion="w1", cone_edges=None))]
     fn objective<'py>(
         &self,
@@ -370,7 +358,7 @@ impl PyGrasp {
         criterion: &str,
         cone_edges: Option<Int>,
     ) -> PyResult<(f64, Bound<'py, PyArray1<f64>>)> {
-        let crit = py(w::Criterion::from_str(criterion))?;
+        let crit: w::Criterion = py(criterion.parse())?;
         let c = cone(cone_edges)?;
         match &self.inner {
             AnyGrasp::Spatial(g) => {
@@ -452,9 +440,12 @@ fn batch3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<(usize, usize, usize, 
     Ok((a.shape[0], a.shape[1], a.shape[2], a.data))
 }
 
-/// `d(0, W)` for a batch of grasps with `m` contacts each; the GIL is released and the work
-/// runs on rayon (`threads` = size of a local pool, at most 256; None = all cores), and
-/// Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = 1e-10).
+/// The signed distances `d(0, W_c^1)` or `d(0, W_c^M)` (ZQ eqs. 36–37, `criterion` `"w1"` or
+/// `"wm"`) of a batch of grasps with `m` contacts each (`points`, `normals` `(B, m, 3)` or
+/// `(B, m, 2)`), all of the model `contact` (ZQ eqs. 1–4); `(B,)` values, and with
+/// `return_u=True` also the worst directions `u*` `(B, 6)` or `(B, 3)`. The GIL is released and
+/// the work runs on rayon (`threads` = size of a local pool, at most 256; None = all cores),
+/// and Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = 1e-10).
 /// Errors name entries as passed: `mu[g]` or `mu[g, i]`, `normals[g, i]`, `grasp g: ...`.
 #[pyfunction]
 #[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None))]
@@ -506,10 +497,10 @@ fn distance_batch<'py>(
         tangents: t.as_deref(),
         mu: &mu,
         mu_s: &mu_s,
-        contact: py(w::BatchContact::from_str(contact))?,
+        contact: py(contact.parse())?,
         torque_origin: origin.as_deref(),
         length_scale,
-        criterion: py(w::Criterion::from_str(criterion))?,
+        criterion: py(criterion.parse())?,
         options: opts(cone_edges, tol)?,
     };
     let threads = opt_count(threads, "threads")?;

@@ -1,16 +1,72 @@
 """Type stubs of graspq (checked against the compiled module by mypy.stubtest in CI)."""
 
 import os
-from typing import Any, Literal, Optional, Sequence, Union, final
+from typing import Literal, Optional, Sequence, Union, final, overload
 
 import numpy as np
 import numpy.typing as npt
-from typing_extensions import disjoint_base
+from typing_extensions import deprecated, disjoint_base
 
 __version__: str
 
+__all__ = [
+    "Box",
+    "Contact",
+    "Cylinder",
+    "DegenerateError",
+    "Distance",
+    "ERROR_CLASSES",
+    "Ellipsoid",
+    "EmptyError",
+    "FixtureResult",
+    "FixtureRow",
+    "Grasp",
+    "GraspqError",
+    "MaxDeflection",
+    "Mesh",
+    "NonFiniteError",
+    "NotOrthogonalError",
+    "NotPositiveDefiniteError",
+    "NotSymmetricError",
+    "NotUnitError",
+    "OutOfRangeError",
+    "ParseError",
+    "Primitive",
+    "PrincipalStiffness",
+    "ResourceLimitError",
+    "Score",
+    "ScoreBatch",
+    "SearchResult",
+    "ShapeError",
+    "Sphere",
+    "StiffnessQuality",
+    "Trial",
+    "UnknownNameError",
+    "__version__",
+    "distance_batch",
+    "frictionless_stiffness",
+    "hertz_stiffness",
+    "max_deflection",
+    "optimal_fixture",
+    "optimize_grasp",
+    "principal_stiffness",
+    "score",
+    "score_batch",
+    "spring_stiffness",
+    "stiffness_quality",
+    "three_finger_stiffness",
+    "transform_stiffness",
+]
+
 _ArrayLike = npt.ArrayLike
 _NDArrayF = npt.NDArray[np.float64]
+_NDArrayB = npt.NDArray[np.bool_]
+
+# The names of graspq's choices (parsed in any ASCII case; these are the canonical spellings).
+_Criterion = Literal["w1", "wm"]
+_ContactName = Literal["fpc", "pcwf", "sfcl", "sfce"]
+_SearchCriterion = Literal["w1", "wm", "q", "stiffness"]
+_Limiting = Literal["translational", "rotational"]
 
 # Use _ArrayLike for inputs and _NDArrayF for returned arrays (private aliases: stubtest skips them).
 # ---- errors: every input error is a ValueError subclass carrying the core's message
@@ -108,7 +164,7 @@ class StiffnessQuality:
     @property
     def center(self) -> Optional[_NDArrayF]: ...
     @property
-    def limiting(self) -> Literal["translational", "rotational"]: ...
+    def limiting(self) -> _Limiting: ...
     @property
     def farthest_vertex(self) -> list[int]: ...
 
@@ -155,7 +211,7 @@ class Contact:
     @property
     def tangent(self) -> _NDArrayF: ...
     @property
-    def model(self) -> str: ...
+    def model(self) -> _ContactName: ...
 
 @final
 class Distance:
@@ -184,12 +240,12 @@ class Grasp:
     ) -> Grasp: ...
     def distance(
         self,
-        criterion: str = "w1",
+        criterion: _Criterion = "w1",
         cone_edges: Optional[int] = None,
         tol: Optional[float] = None,
     ) -> Distance: ...
     def objective(
-        self, u: _ArrayLike, criterion: str = "w1", cone_edges: Optional[int] = None
+        self, u: _ArrayLike, criterion: _Criterion = "w1", cone_edges: Optional[int] = None
     ) -> tuple[float, _NDArrayF]: ...
     def q_wm_enumerated(self, u: _ArrayLike) -> float: ...
     def grasp_matrix(self) -> _NDArrayF: ...
@@ -203,12 +259,46 @@ class Grasp:
     @property
     def torque_origin(self) -> _NDArrayF: ...
 
+@overload
 def distance_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
     mu: _ArrayLike,
-    criterion: str = "w1",
-    contact: str = "pcwf",
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    cone_edges: Optional[int] = None,
+    threads: Optional[int] = None,
+    tangents: Optional[_ArrayLike] = None,
+    return_u: Literal[False] = False,
+    tol: Optional[float] = None,
+) -> _NDArrayF: ...
+@overload
+def distance_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    cone_edges: Optional[int] = None,
+    threads: Optional[int] = None,
+    tangents: Optional[_ArrayLike] = None,
+    *,
+    return_u: Literal[True],
+    tol: Optional[float] = None,
+) -> tuple[_NDArrayF, _NDArrayF]: ...
+@overload
+def distance_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
     mu_s: Optional[_ArrayLike] = None,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
@@ -217,16 +307,40 @@ def distance_batch(
     tangents: Optional[_ArrayLike] = None,
     return_u: bool = False,
     tol: Optional[float] = None,
-) -> Any: ...
+) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF]]: ...
 
 # ---- fixture
+@final
+class FixtureRow:
+    """One admissible edge combination of an optimal-fixture search (a row of its table)."""
+    @property
+    def edges(self) -> list[int]: ...
+    @property
+    def q(self) -> float: ...
+    @property
+    def status(self) -> Literal["optimal", "supremum on boundary", "no equilibrium", "unstable"]: ...
+    @property
+    def sigma_min(self) -> float: ...
+    @property
+    def mu_eq(self) -> Optional[float]: ...
+    @property
+    def q_upper(self) -> float: ...
+    @property
+    def center(self) -> Optional[_NDArrayF]: ...
+    @property
+    def points(self) -> _NDArrayF: ...
+    @property
+    def intervals(self) -> list[tuple[float, float]]: ...
+    @deprecated("use the attribute of the same name; removed in the next release")
+    def __getitem__(self, key: str, /) -> object: ...
+
 @final
 class FixtureResult:
     """The optimal fixture of a polygon (LBR V): best grasp and per-combination table."""
     @property
     def found(self) -> bool: ...
     @property
-    def status(self) -> str: ...
+    def status(self) -> Literal["optimal", "supremum on boundary", "no admissible combination"]: ...
     @property
     def fingers(self) -> int: ...
     @property
@@ -252,13 +366,13 @@ class FixtureResult:
     @property
     def rho_max(self) -> float: ...
     @property
-    def limiting(self) -> Optional[str]: ...
+    def limiting(self) -> Optional[_Limiting]: ...
     @property
     def gap(self) -> float: ...
     @property
     def region(self) -> _NDArrayF: ...
     @property
-    def table(self) -> list[dict[str, Any]]: ...
+    def table(self) -> list[FixtureRow]: ...
     def svg(self, title: Optional[str] = None) -> str: ...
 
 def optimal_fixture(
@@ -321,36 +435,113 @@ class Cylinder(Primitive):
 class Box(Primitive):
     def __new__(cls, center: _ArrayLike, half_extents: _ArrayLike) -> Box: ...
 
+@final
+class Score:
+    """Every measure of one grasp on an object (ZQ eqs. 36-37, LBR Definition 2)."""
+    @property
+    def w1(self) -> float: ...
+    @property
+    def wm(self) -> float: ...
+    @property
+    def force_closure(self) -> bool: ...
+    @property
+    def w1_graspit(self) -> float: ...
+    @property
+    def wm_graspit(self) -> float: ...
+    @property
+    def q(self) -> Optional[float]: ...
+    @deprecated("use the attribute of the same name; removed in the next release")
+    def __getitem__(self, key: str, /) -> object: ...
+
+@final
+class ScoreBatch:
+    """The measures of B grasps, one (B,) array per measure of Score."""
+    @property
+    def w1(self) -> _NDArrayF: ...
+    @property
+    def wm(self) -> _NDArrayF: ...
+    @property
+    def force_closure(self) -> _NDArrayB: ...
+    @property
+    def w1_graspit(self) -> _NDArrayF: ...
+    @property
+    def wm_graspit(self) -> _NDArrayF: ...
+    @property
+    def q(self) -> Optional[_NDArrayF]: ...
+    def __len__(self, /) -> int: ...
+    @deprecated("use the attribute of the same name; removed in the next release")
+    def __getitem__(self, key: str, /) -> object: ...
+
+@final
+class Trial:
+    """One start of a grasp search and the local optimum it reached."""
+    @property
+    def start(self) -> _NDArrayF: ...
+    @property
+    def start_value(self) -> float: ...
+    @property
+    def params(self) -> _NDArrayF: ...
+    @property
+    def value(self) -> float: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def screened(self) -> int: ...
+    @property
+    def local_looks(self) -> int: ...
+    @property
+    def iterations(self) -> int: ...
+    @deprecated("use the attribute of the same name; removed in the next release")
+    def __getitem__(self, key: str, /) -> object: ...
+
+@final
+class SearchResult:
+    """The best grasp a search found and every trial."""
+    @property
+    def value(self) -> float: ...
+    @property
+    def params(self) -> _NDArrayF: ...
+    @property
+    def points(self) -> _NDArrayF: ...
+    @property
+    def normals(self) -> _NDArrayF: ...
+    @property
+    def best(self) -> int: ...
+    @property
+    def history(self) -> list[Trial]: ...
+    @deprecated("use the attribute of the same name; removed in the next release")
+    def __getitem__(self, key: str, /) -> object: ...
+
 def score(
     object: Union[Mesh, Primitive],
     points: _ArrayLike,
     normals: _ArrayLike,
-    contact: str = "pcwf",
+    contact: _ContactName = "pcwf",
     mu: float = 0.5,
     mu_s: float = 0.0,
     kn: float = 1.0,
     kt: float = 1.0,
     stiffness: bool = True,
     tol: Optional[float] = None,
-) -> dict[str, Any]: ...
+) -> Score: ...
 def score_batch(
     object: Union[Mesh, Primitive],
     points: _ArrayLike,
     normals: _ArrayLike,
-    contact: str = "pcwf",
+    contact: _ContactName = "pcwf",
     mu: float = 0.5,
     mu_s: float = 0.0,
     kn: float = 1.0,
     kt: float = 1.0,
     stiffness: bool = True,
     tol: Optional[float] = None,
-) -> dict[str, _NDArrayF]: ...
+) -> ScoreBatch: ...
 def optimize_grasp(
     object: Union[Mesh, list[Primitive]],
-    contact_types: Sequence[str],
-    initial: _ArrayLike,
+    contact_types: Sequence[_ContactName],
+    initial: Optional[_ArrayLike] = None,
     bounds: Optional[_ArrayLike] = None,
-    criterion: str = "w1",
+    criterion: _SearchCriterion = "w1",
     starts: int = 8,
     seed: int = 0,
     mu: float = 0.5,
@@ -359,4 +550,4 @@ def optimize_grasp(
     kn: float = 1.0,
     kt: float = 1.0,
     local_look: bool = True,
-) -> dict[str, Any]: ...
+) -> SearchResult: ...

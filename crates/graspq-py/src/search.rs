@@ -1,0 +1,288 @@
+//! Bindings of the core's one multi-start grasp search (`graspq_core::grasp_search`):
+//! `graspq.optimize_grasp` over primitives' surface parameters (ZQ Example 2) or over a mesh's
+//! surface, returning a `SearchResult` with one `Trial` per start. The search runs with the GIL
+//! released, on all cores, and Ctrl-C interrupts it.
+use crate::convert::{Int, points_of, rows, stack, vec1, vector};
+use crate::errors::py;
+use crate::legacy::deprecated_item;
+use crate::mesh::PyMesh;
+use crate::primitive::PyPrimitive;
+use crate::run::interruptible;
+use graspq_core::GraspqError;
+use graspq_core::grasp_search as gs;
+use graspq_core::wrench as w;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+
+/// One start of a search: where it began and the local optimum it reached.
+#[pyclass(frozen, name = "Trial", module = "graspq")]
+pub struct PyTrial {
+    inner: gs::Trial,
+}
+
+/// The field names of `Trial` (the keys of the dicts `optimize_grasp` returned before).
+const TRIAL_KEYS: &[&str] = &[
+    "start",
+    "start_value",
+    "params",
+    "value",
+    "evaluations",
+    "screened",
+    "local_looks",
+    "iterations",
+];
+
+#[pymethods]
+impl PyTrial {
+    /// The starting parameters (flattened over contacts; on a mesh the points' `(x, y, z)`).
+    #[getter]
+    fn start<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec1(py_, self.inner.start.clone())
+    }
+    /// The value at the start: `d`, or `−Q`.
+    #[getter]
+    fn start_value(&self) -> f64 {
+        self.inner.start_value
+    }
+    /// The local optimum's parameters.
+    #[getter]
+    fn params<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec1(py_, self.inner.params.clone())
+    }
+    /// The value there (`d`, or `−Q`; lower is better).
+    #[getter]
+    fn value(&self) -> f64 {
+        self.inner.value
+    }
+    /// Certified evaluations of the objective.
+    #[getter]
+    fn evaluations(&self) -> usize {
+        self.inner.evaluations
+    }
+    /// Line-search points rejected without an evaluation, by a value attained near the worst
+    /// direction (parametric searches; 0 on meshes).
+    #[getter]
+    fn screened(&self) -> usize {
+        self.inner.screened
+    }
+    /// Gradient samples taken from a local look instead of an evaluation (parametric
+    /// searches; 0 on meshes).
+    #[getter]
+    fn local_looks(&self) -> usize {
+        self.inner.local_looks
+    }
+    /// Accepted steps.
+    #[getter]
+    fn iterations(&self) -> usize {
+        self.inner.iterations
+    }
+    /// `trial["value"]`, deprecated: use the attribute `trial.value` (removed in the next
+    /// release).
+    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        deprecated_item(slf.as_any(), "Trial", key, TRIAL_KEYS)
+    }
+    fn __repr__(&self) -> String {
+        let t = &self.inner;
+        format!(
+            "Trial(start_value={}, value={}, evaluations={}, iterations={})",
+            t.start_value, t.value, t.evaluations, t.iterations
+        )
+    }
+}
+
+/// The result of `optimize_grasp`: the best grasp found and every trial.
+#[pyclass(frozen, name = "SearchResult", module = "graspq")]
+pub struct PySearchResult {
+    inner: gs::SearchResult,
+}
+
+/// The field names of `SearchResult` (the keys of the dict `optimize_grasp` returned before).
+const RESULT_KEYS: &[&str] = &["value", "params", "points", "normals", "best", "history"];
+
+#[pymethods]
+impl PySearchResult {
+    /// The best value: `d` (ZQ eq. 36 or 37), or `−Q` (LBR Definition 2).
+    #[getter]
+    fn value(&self) -> f64 {
+        self.inner.best_trial().value
+    }
+    /// The best trial's parameters (flattened; on a mesh the contact points).
+    #[getter]
+    fn params<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec1(py_, self.inner.best_trial().params.clone())
+    }
+    /// The best grasp's contact points `(m, 3)`.
+    #[getter]
+    fn points<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        stack(py_, self.inner.frames.iter().map(|f| f.r.coords))
+    }
+    /// The best grasp's unit inward normals `(m, 3)`.
+    #[getter]
+    fn normals<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        stack(py_, self.inner.frames.iter().map(|f| f.n))
+    }
+    /// The index of the best trial in `history`.
+    #[getter]
+    fn best(&self) -> usize {
+        self.inner.best
+    }
+    /// Every trial, in start order.
+    #[getter]
+    fn history<'py>(&self, py_: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let trials = (self.inner.history.iter())
+            .map(|t| Py::new(py_, PyTrial { inner: t.clone() }))
+            .collect::<PyResult<Vec<_>>>()?;
+        PyList::new(py_, trials)
+    }
+    /// `result["value"]`, deprecated: use the attribute `result.value` (removed in the next
+    /// release).
+    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        deprecated_item(slf.as_any(), "SearchResult", key, RESULT_KEYS)
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "SearchResult(value={}, best={}, trials={})",
+            self.value(),
+            self.inner.best,
+            self.inner.history.len()
+        )
+    }
+}
+
+/// The primitives of a list `object`.
+fn primitives(object: &Bound<'_, PyAny>) -> PyResult<Vec<graspq_core::mesh::Primitive>> {
+    let list = object.cast::<PyList>().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(
+            "object must be a graspq.Mesh or a list of primitives",
+        )
+    })?;
+    list.iter()
+        .map(|o| {
+            o.cast::<PyPrimitive>()
+                .map(|p| p.get().inner.clone())
+                .map_err(|_| {
+                    pyo3::exceptions::PyTypeError::new_err("object entries must be primitives")
+                })
+        })
+        .collect()
+}
+
+/// Searches for the best grasp (ZQ Example 2): minimises the distance `d(0, W_c^1)` or
+/// `d(0, W_c^M)` (`criterion` `"w1"`, `"wm"`; ZQ eqs. 36–37, certified) or maximises LBR's
+/// stiffness quality `Q` (`"q"`, Definition 2, linear springs `kn`, `kt`), from `starts` starts
+/// in parallel (start 0 is `initial`, the others seeded random starts).
+///
+/// * `object` a list of primitives (one per contact): the search is over their surface
+///   parameters within `bounds` `(P, 2)` (default: each primitive's natural bounds); `initial`
+///   the flattened parameters (default: the centre of the bounds). The gradient is the chain
+///   rule through ZQ eqs. 46–47.
+/// * `object` a `Mesh`: the contacts move along the surface; `initial` `(m, 3)` points, or None
+///   for a seeded area-weighted sample (then every start is sampled: the starts of
+///   `graspq mesh search`).
+///
+/// `contact_types` names each contact's model (`"fpc"`, `"pcwf"`, `"sfcl"`, `"sfce"`) with
+/// coefficients `mu`, `mu_s`. `local_look=False` certifies every point a parametric search
+/// evaluates (slower; e.g. as a baseline).
+#[pyfunction]
+#[pyo3(signature = (object, contact_types, initial=None, bounds=None, criterion="w1", starts=Int::from(8), seed=Int::from(0), mu=0.5, mu_s=0.0, max_iter=Int::from(40), kn=1.0, kt=1.0, local_look=true))]
+#[pyo3(
+    text_signature = "(object, contact_types, initial=None, bounds=None, criterion=\"w1\", starts=8, seed=0, mu=0.5, mu_s=0.0, max_iter=40, kn=1.0, kt=1.0, local_look=True)"
+)]
+#[allow(clippy::too_many_arguments)]
+fn optimize_grasp(
+    py_: Python<'_>,
+    object: &Bound<'_, PyAny>,
+    contact_types: Vec<String>,
+    initial: Option<&Bound<'_, PyAny>>,
+    bounds: Option<&Bound<'_, PyAny>>,
+    criterion: &str,
+    starts: Int,
+    seed: Int,
+    mu: f64,
+    mu_s: f64,
+    max_iter: Int,
+    kn: f64,
+    kt: f64,
+    local_look: bool,
+) -> PyResult<PySearchResult> {
+    let starts = starts.count("starts")?;
+    let seed = seed.seed("seed")?;
+    let max_iter = max_iter.count("max_iter")?;
+    let measure: gs::Measure = py(criterion.parse())?;
+    let models = (contact_types.iter())
+        .map(|k| Ok(py(k.parse::<w::ContactKind>())?.spatial_model(mu, mu_s)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let base = gs::SearchOptions {
+        starts,
+        seed,
+        max_iter,
+        local_look,
+        ..Default::default()
+    };
+    let inner = if let Ok(mesh) = object.cast::<PyMesh>() {
+        let pts = match initial {
+            Some(i) => Some(points_of::<3>(&rows(i, "initial", &[3])?.2)),
+            None => None,
+        };
+        let opts = gs::SearchOptions {
+            criterion: py(measure.criterion(kn, kt, || {
+                Ok(gs::ObjectGeometry::of_mesh(&mesh.get().inner))
+            }))?,
+            ..base
+        };
+        let m = &mesh.get().inner;
+        py(interruptible(py_, |c| {
+            let opts = gs::SearchOptions {
+                control: c.clone(),
+                ..opts
+            };
+            gs::optimize_on_mesh(m, &models, pts.as_deref(), &opts)
+        })?)?
+    } else {
+        let surfaces = primitives(object)?;
+        let flat = match bounds {
+            Some(b) => {
+                let (_, _, d) = rows(b, "bounds", &[2])?;
+                Some(d.chunks_exact(2).map(|c| (c[0], c[1])).collect::<Vec<_>>())
+            }
+            None => None,
+        };
+        let contacts = py(gs::ParamContact::from_flat_bounds(
+            &surfaces,
+            &models,
+            flat.as_deref(),
+        ))?;
+        let x0 = initial.map(|i| vector(i, "initial", None)).transpose()?;
+        // Q needs the whole object: the assembly of all the primitives.
+        let object = || {
+            if surfaces.is_empty() {
+                return Err(GraspqError::Empty {
+                    item: "object".into(),
+                    min: 1,
+                });
+            }
+            gs::ObjectGeometry::of_primitives(&surfaces)
+        };
+        let opts = gs::SearchOptions {
+            criterion: py(measure.criterion(kn, kt, object))?,
+            ..base
+        };
+        py(interruptible(py_, |c| {
+            let opts = gs::SearchOptions {
+                control: c.clone(),
+                ..opts
+            };
+            gs::optimize_parametric(&contacts, x0.as_deref(), &opts)
+        })?)?
+    };
+    Ok(PySearchResult { inner })
+}
+
+/// Adds the search function and its result classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PySearchResult>()?;
+    m.add_class::<PyTrial>()?;
+    m.add_function(wrap_pyfunction!(optimize_grasp, m)?)?;
+    Ok(())
+}
