@@ -79,7 +79,12 @@ TRIGGERS: dict[str, tuple[Callable[[Path], object], str]] = {
 
 
 def test_base_is_value_error() -> None:
-    assert issubclass(gq.GraspqError, ValueError)
+    # A real input error is caught as a ValueError and as the base class, and is exactly its
+    # kind's class.
+    with pytest.raises(ValueError) as e:
+        gq.Grasp([])
+    assert isinstance(e.value, gq.GraspqError) and type(e.value) is gq.EmptyError
+    assert gq.GraspqError.__mro__[1] is ValueError
     assert gq.GraspqError.__name__ == "GraspqError"
 
 

@@ -37,11 +37,21 @@ def test_example4_four_fingers():
     assert r.points.shape == (4, 2) and r.points.flags["C_CONTIGUOUS"]
     assert r.gap <= 1e-6
     assert abs(r.preloads.sum() - 1.0) < 1e-12
-    # The table: one entry per admissible combination, best first, with its edges and q.
+    # The table: one row per admissible combination, best first, with its edges and q.
     t = r.table
-    assert t[0]["edges"] == [0, 0, 1, 3] and abs(t[0]["q"] - r.q) < 1e-15
-    assert all(e["q"] <= r.q + 1e-12 for e in t)
-    assert {e["status"] for e in t} <= {"optimal", "supremum on boundary", "no equilibrium", "unstable"}
+    assert t[0].edges == [0, 0, 1, 3] and t[0].q == r.q
+    assert [e.q for e in t] == sorted((e.q for e in t), reverse=True)
+    np.testing.assert_array_equal(t[0].points, r.points)
+    np.testing.assert_array_equal(t[0].center, r.center)
+    assert t[0].mu_eq == r.mu_eq and t[0].q <= t[0].q_upper <= t[0].q * (1 + 1e-6)
+    assert t[0].sigma_min == pytest.approx(r.sigma[0], rel=1e-12)
+    for e in t:
+        # Q = min(σ_min, μ_eq) (Definition 2) where the combination has a grasp, else 0
+        if e.status in ("optimal", "supremum on boundary"):
+            assert e.mu_eq is not None and e.q == pytest.approx(min(e.sigma_min, e.mu_eq), rel=1e-12)
+            assert e.points.shape == (4, 2) and len(e.intervals) == 4
+        else:
+            assert e.q == 0 and e.mu_eq is None and e.center is None and e.points.shape == (0, 2)
 
 
 def test_example2_three_fingers_and_scaling_with_preload_and_size():
@@ -52,9 +62,15 @@ def test_example2_three_fingers_and_scaling_with_preload_and_size():
         assert abs(r.q - S3 / 2 * f_t / b) < 1e-7
         assert abs(r.rho_max - b) < 1e-7 * b
         assert r.gap == 0.0
-        other = next(e for e in r.table if e["edges"] == [1, 5, 9])
-        assert abs(other["q"] - 6 * S3 / 19 * f_t / b) < 1e-7
-        assert r.region.shape[1] == 2 and r.region.shape[0] >= 3
+        other = next(e for e in r.table if e.edges == [1, 5, 9])
+        assert abs(other.q - 6 * S3 / 19 * f_t / b) < 1e-7
+        # the concurrency point (the centre) lies in the region S of concurrency points, a
+        # convex polygon: on the inner side of each of its edges
+        reg, c = r.region, r.center
+        assert c is not None and len(reg) >= 3
+        e = np.roll(reg, -1, axis=0) - reg
+        side = e[:, 0] * (c[1] - reg[:, 1]) - e[:, 1] * (c[0] - reg[:, 0])
+        assert np.all(side * np.sign(side.sum()) >= -1e-9 * b * b)
 
 
 def test_example5_rectangle_and_per_edge_stiffness():

@@ -23,13 +23,16 @@ def test_trimesh_style_arrays_and_mass_properties():
     m = gq.Mesh(v, f)  # trimesh's mesh.vertices (float64) and mesh.faces (int64)
     assert m.volume == pytest.approx(1 / 6)
     np.testing.assert_allclose(m.center_of_mass, [0.25, 0.25, 0.25], atol=1e-15)
-    assert m.faces.dtype == np.int64 and m.faces.shape == (4, 3)
-    assert m.hull_vertices.shape == (4, 3)
+    assert m.faces.dtype == np.int64
+    np.testing.assert_array_equal(m.faces, f)
+    # the hull of a tetrahedron is its four vertices
+    np.testing.assert_array_equal(np.unique(m.hull_vertices, axis=0), np.unique(v, axis=0))
     b = box_mesh()
     np.testing.assert_allclose(b.center_of_mass, [1.0, -2.0, 0.5], atol=1e-10)
     assert b.max_radius == pytest.approx(math.sqrt(40**2 + 15**2 + 15**2))
     c, r = b.bounding_sphere
     assert r == pytest.approx(b.max_radius)
+    np.testing.assert_allclose(c, [1.0, -2.0, 0.5], atol=1e-9)
 
 
 def test_sampling_is_seeded_unit_inward_and_on_the_surface():
@@ -89,11 +92,22 @@ def test_box_mesh_and_analytic_box_score_the_same():
     q, qn = m.project(r)
     sm = gq.score(m, q, qn, contact="pcwf", mu=0.2)
     for k in ("w1", "wm", "w1_graspit", "wm_graspit", "q"):
-        assert sa[k] == pytest.approx(sm[k], rel=1e-5, abs=1e-10)
-    assert sa["force_closure"] and sa["w1"] < 0 and sa["wm"] <= sa["w1"]
+        assert getattr(sa, k) == pytest.approx(getattr(sm, k), rel=1e-5, abs=1e-10)
+    assert sa.force_closure and sa.w1 < 0 and sa.wm <= sa.w1
+    # the invariant distances are those of the grasp itself (ZQ eqs. 28-32)
+    g = gq.Grasp([gq.Contact.pcwf(p, nn, 0.2) for p, nn in zip(q, qn)])
+    assert sm.w1 == g.distance("w1").d and sm.wm == g.distance("wm").d
     batch = gq.score_batch(m, np.stack([q, q]), np.stack([qn, qn]), contact="pcwf", mu=0.2)
-    np.testing.assert_allclose(batch["w1"], [sm["w1"]] * 2)
-    np.testing.assert_allclose(batch["q"], [sm["q"]] * 2)
+    assert len(batch) == 2
+    np.testing.assert_array_equal(batch.w1, [sm.w1] * 2)
+    np.testing.assert_array_equal(batch.wm_graspit, [sm.wm_graspit] * 2)
+    np.testing.assert_array_equal(batch.q, [sm.q] * 2)
+    np.testing.assert_array_equal(batch.force_closure, [True, True])
+    assert batch.force_closure.dtype == np.bool_
+    # without springs there is no Q
+    bare = gq.score(m, q, qn, mu=0.2, stiffness=False)
+    assert bare.q is None and bare.w1 == sm.w1
+    assert gq.score_batch(m, np.stack([q]), np.stack([qn]), mu=0.2, stiffness=False).q is None
 
 
 def test_hammer_search_from_python():
@@ -104,31 +118,58 @@ def test_hammer_search_from_python():
     x0 = [23 * math.pi / 50, 0, -23 * math.pi / 50, math.pi, 0, 1.5 * math.pi, 80, math.pi / 2, 80, 1.5 * math.pi]
     bounds = [(x, x) for x in x0[:6]] + [(40, 120), (0, math.pi), (40, 120), (math.pi, 2 * math.pi)]
     kinds = ["fpc", "fpc", "fpc", "sfcl", "sfcl"]
-    r = gq.optimize_grasp([s1, s2, s3, s4, s4], kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
-    assert r["value"] < -0.26  # better than the start (−0.2657)
-    assert len(r["history"]) == 3 and r["points"].shape == (5, 3)
-    # every trial reports its certified evaluations and the work the local look saved
-    for t in r["history"]:
-        assert t["evaluations"] >= 1 and t["value"] <= t["start_value"]
-        assert t["screened"] >= 0 and t["local_looks"] >= 0
-    assert sum(t["screened"] + t["local_looks"] for t in r["history"]) > 0
-    plain = gq.optimize_grasp([s1, s2, s3, s4, s4], kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15, local_look=False)
-    assert all(t["screened"] == 0 and t["local_looks"] == 0 for t in plain["history"])
-    assert plain["value"] < -0.26
-    again = gq.optimize_grasp([s1, s2, s3, s4, s4], kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
-    np.testing.assert_array_equal(r["params"], again["params"])
+    prims = [s1, s2, s3, s4, s4]
+    r = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
+    assert r.value < -0.26  # better than the start (−0.2657)
+    assert len(r.history) == 3 and r.history[r.best].value == r.value
+    assert r.value == min(t.value for t in r.history)
+    np.testing.assert_array_equal(r.params, r.history[r.best].params)
+    np.testing.assert_array_equal(r.history[0].start, x0)
+    # the best grasp's contacts are the primitives' frames at its parameters
+    for i, prim in enumerate(prims):
+        p, n, _, _ = prim.contact(r.params[2 * i : 2 * i + 2])
+        np.testing.assert_allclose(r.points[i], p, atol=1e-12)
+        np.testing.assert_allclose(r.normals[i], n, atol=1e-12)
+    # and its value is the certified distance of that grasp (to the search's certificate)
+    g = gq.Grasp([gq.Contact.fpc(r.points[i], r.normals[i]) for i in range(3)]
+                 + [gq.Contact.sfcl(r.points[i], r.normals[i], 0.2, 0.4) for i in (3, 4)])
+    assert r.value == pytest.approx(g.distance("w1").d, rel=1e-3)
+    # every trial: one certified evaluation per accepted step at least, besides the start
+    for t in r.history:
+        assert t.evaluations >= t.iterations + 1 and t.value <= t.start_value
+    assert sum(t.screened + t.local_looks for t in r.history) > 0
+    plain = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15, local_look=False)
+    assert all(t.screened == 0 and t.local_looks == 0 for t in plain.history)
+    assert plain.value < -0.26
+    assert sum(t.evaluations for t in plain.history) > sum(t.evaluations for t in r.history)
+    again = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
+    np.testing.assert_array_equal(r.params, again.params)
+    # no initial point: the centre of the bounds, which x0 is
+    centred = gq.optimize_grasp(prims, kinds, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
+    np.testing.assert_array_equal(centred.params, r.params)
 
 
 def test_mesh_search_from_python():
     m = gq.Box([0, 0, 0], [40, 15, 15]).to_mesh(3)
     init = np.array([[35, 15, 5], [30, -15, -3], [20, 4, 15], [38, -2, -15]], dtype=float)
     r = gq.optimize_grasp(m, ["pcwf"] * 4, init, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
-    h0 = r["history"][0]
-    assert h0["value"] < h0["start_value"]
-    q, nq = m.project(r["points"])
-    np.testing.assert_allclose(q, r["points"], atol=1e-9)
+    h0 = r.history[0]
+    assert h0.value < h0.start_value
+    q, _ = m.project(init)
+    np.testing.assert_allclose(h0.start, q.ravel(), atol=1e-5)  # settled into the triangles
+    q, nq = m.project(r.points)
+    np.testing.assert_allclose(q, r.points, atol=1e-9)
     # the returned points project back onto the triangles whose normals were scored
-    np.testing.assert_array_equal(nq, r["normals"])
+    np.testing.assert_array_equal(nq, r.normals)
+    assert r.value == pytest.approx(gq.score(m, r.points, r.normals, mu=0.3).w1, rel=1e-3)
+    # Without initial points every start is a seeded sample: start 0 changes, start 1 is the
+    # same (the starts of `graspq mesh search --starts 2 --seed 3`).
+    s = gq.optimize_grasp(m, ["pcwf"] * 4, None, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
+    assert not np.array_equal(s.history[0].start, h0.start)
+    np.testing.assert_array_equal(s.history[1].start, r.history[1].start)
+    assert s.history[1].value == r.history[1].value
+    again = gq.optimize_grasp(m, ["pcwf"] * 4, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
+    np.testing.assert_array_equal(again.params, s.params)
 
 
 def test_bad_meshes_raise_clear_errors():
@@ -190,15 +231,15 @@ def test_score_tol_keeps_the_values_and_rejects_bad_tol():
     b = gq.Box([5.0, -3.0, 2.0], [40.0, 15.0, 15.0])
     r, n, _, _ = b.contact(np.array([[2, 0, 30], [3, 0, 30], [4, -25, 0], [5, -25, 0]], dtype=float))
     tight, loose = gq.score(b, r, n, mu=0.2), gq.score(b, r, n, mu=0.2, tol=1e-3)
-    assert loose["force_closure"] and tight["force_closure"]
+    assert loose.force_closure and tight.force_closure
     for k in ("w1", "wm", "wm_graspit"):
-        assert loose[k] == pytest.approx(tight[k], rel=1e-9, abs=0), k
+        assert getattr(loose, k) == pytest.approx(getattr(tight, k), rel=1e-9, abs=0), k
     # ZQ Example 1's grasp: a known miss of the core's polish for d(0, W_c^1) at tol = 1e-3
     # (see test_wrench.POLISH_MISS); the value is still within the certificate's width
-    assert loose["w1_graspit"] == pytest.approx(tight["w1_graspit"], rel=1e-3, abs=0)
+    assert loose.w1_graspit == pytest.approx(tight.w1_graspit, rel=1e-3, abs=0)
     batch = gq.score_batch(b, np.stack([r, r]), np.stack([n, n]), mu=0.2, tol=1e-3)
     for k in ("w1", "wm", "w1_graspit", "wm_graspit"):
-        np.testing.assert_array_equal(batch[k], [loose[k]] * 2)
+        np.testing.assert_array_equal(getattr(batch, k), [getattr(loose, k)] * 2)
     for bad in (0.0, -1.0, 1.5, math.nan):
         with pytest.raises(gq.OutOfRangeError, match="tol"):
             gq.score(b, r, n, mu=0.2, tol=bad)
@@ -214,9 +255,26 @@ def test_stiffness_search_on_primitives_uses_the_whole_object():
     union = gq.Mesh(np.vstack([mb.vertices, ms.vertices]), np.vstack([mb.faces, ms.faces + len(mb.vertices)]))
     x0 = [0.3, 0.2, 0.1, 2.4, -0.4, 4.0, 0.2, 3.0]
     r = gq.optimize_grasp([big, big, big, small], ["pcwf"] * 4, x0, criterion="q", starts=2, seed=4, mu=0.5, max_iter=5)
-    sc = gq.score(union, r["points"], r["normals"], contact="pcwf", mu=0.5)
-    assert r["value"] < 0
-    assert r["value"] == pytest.approx(-sc["q"], rel=1e-9)
+    sc = gq.score(union, r.points, r.normals, contact="pcwf", mu=0.5)
+    assert sc.q is not None and r.value < 0
+    assert r.value == pytest.approx(-sc.q, rel=1e-9)
     # the big sphere alone (what the search used to take) gives a different Q
-    alone = gq.score(big, r["points"], r["normals"], contact="pcwf", mu=0.5)
-    assert abs(alone["q"] - sc["q"]) > 1e-3 * abs(sc["q"])
+    alone = gq.score(big, r.points, r.normals, contact="pcwf", mu=0.5)
+    assert alone.q is not None and abs(alone.q - sc.q) > 1e-3 * abs(sc.q)
+
+
+def test_results_read_as_dicts_for_one_release_with_a_warning():
+    b = gq.Box([5.0, -3.0, 2.0], [40.0, 15.0, 15.0])
+    r, n, _, _ = b.contact(np.array([[2, 0, 30], [3, 0, 30], [4, -25, 0], [5, -25, 0]], dtype=float))
+    s = gq.score(b, r, n, mu=0.2)
+    with pytest.warns(DeprecationWarning, match=r'Score\["w1"\] is deprecated.*Score\.w1'):
+        assert s["w1"] == s.w1
+    with pytest.raises(KeyError):
+        s["nope"]  # noqa: B018
+    m = b.to_mesh(2)
+    res = gq.optimize_grasp(m, ["pcwf"] * 3, starts=1, max_iter=1)
+    with pytest.warns(DeprecationWarning):
+        assert res["value"] == res.value and res["history"][0]["value"] == res.history[0].value
+    row = gq.optimal_fixture([[0, 0], [1, 0], [0.7, 0.6], [0.15, 0.45]], fingers=4).table[0]
+    with pytest.warns(DeprecationWarning):
+        assert row["edges"] == row.edges == [0, 0, 1, 3]

@@ -95,11 +95,20 @@ def test_spatial_invariance_and_shapes():
     np.testing.assert_allclose(K, K.T, atol=1e-14)
     verts = rng.uniform(-2, 2, (8, 3))
     q = gq.stiffness_quality(K, verts)
-    assert q.mu.shape == (3,) and q.mu_eq.shape == (3,) and q.axis_point.shape == (3, 3)
-    assert q.center is None and q.limiting in ("translational", "rotational")
+    assert q.center is None and q.axis_point.shape == (3, 3)
+    # Definition 2: Q = min(σ_min, μ_eq,min), and `limiting` names the term that attains it
+    assert q.q == min(q.sigma.min(), q.mu_eq.min())
+    assert q.limiting == ("translational" if q.sigma.min() <= q.mu_eq.min() else "rotational")
     p = gq.principal_stiffness(K)
-    assert p.omega.shape == (3, 3) and p.center is None
-    np.testing.assert_allclose(np.sort(p.mu), p.mu)
+    assert p.center is None
+    # σ = eig K11, μ = eig K_V with K_V = K22 − K12ᵀ K11⁻¹ K12 (Definition 1), ascending
+    K11, K12, K22 = K[:3, :3], K[:3, 3:], K[3:, 3:]
+    np.testing.assert_allclose(p.sigma, np.linalg.eigvalsh(K11), rtol=1e-10)
+    np.testing.assert_allclose(p.mu, np.linalg.eigvalsh(K22 - K12.T @ np.linalg.solve(K11, K12)), rtol=1e-10)
+    np.testing.assert_allclose(p.omega @ p.omega.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(q.mu, p.mu, rtol=1e-10)
+    # eq. 9: μ_eq,i = μ_i / (ρ_max,i² + pitch_i²)
+    np.testing.assert_allclose(q.mu_eq, q.mu / (q.rho_max**2 + q.pitch**2), rtol=1e-10)
     # Random frame change, vertices moved consistently: p' = R_wᵀ (p − R0 d_b).
     th = 0.9
     Rw = np.array([[1, 0, 0], [0, math.cos(th), -math.sin(th)], [0, math.sin(th), math.cos(th)]])

@@ -33,12 +33,18 @@ def test_zq_example1_corner_values():
     d1, dm = g.distance("w1"), g.distance("wm")
     assert d1.force_closure and dm.force_closure
     assert abs(d1.d) < abs(dm.d)
-    assert d1.u.shape == (6,)
+    assert np.linalg.norm(d1.u) == pytest.approx(1.0, rel=1e-12)
     assert d1.d <= d1.bound and d1.gap == pytest.approx(d1.bound - d1.d)
     # the worst direction attains the value: q(u*) = d
-    q, grad = g.objective(d1.u, "w1")
+    q, _ = g.objective(d1.u, "w1")
     assert q == pytest.approx(d1.d, rel=1e-12)
-    assert grad.shape == (6,)
+    # the gradient (eqs. 46-47) is the objective's, by central differences at a generic u
+    u = np.random.default_rng(4).normal(size=6)
+    for crit in ("w1", "wm"):
+        _, grad = g.objective(u, crit)
+        h = 1e-6
+        fd = [(g.objective(u + h * e, crit)[0] - g.objective(u - h * e, crit)[0]) / (2 * h) for e in np.eye(6)]
+        np.testing.assert_allclose(grad, fd, rtol=1e-6, atol=1e-6)
     # linearised 4-sided cones are inner approximations
     assert g.distance("w1", cone_edges=4).d > d1.d
     # invariant form: R is the mean distance to the centroid
@@ -86,7 +92,11 @@ def test_batch_matches_single_and_threads():
     np.testing.assert_allclose(d[nfc], d2[nfc], rtol=1e-9, atol=1e-12)
     # classic form with N = 8 linearised cones (GraspIt!'s epsilon is -d for force closure)
     lin = gq.distance_batch(p, n, 0.5, torque_origin=[0, 0, 0], length_scale=1.0, cone_edges=8)
-    assert lin.shape == (12,)
+    for k in range(12):
+        g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])], [0, 0, 0], 1.0)
+        assert lin[k] == g.distance("w1", cone_edges=8).d
+        # pyramids inside the cones: never more negative than the exact cones (same frame)
+        assert lin[k] >= g.distance("w1").d - 1e-9 * abs(lin[k])
 
 
 def test_planar_and_soft_fingers_and_classic_metrics():
@@ -94,50 +104,75 @@ def test_planar_and_soft_fingers_and_classic_metrics():
     g = gq.Grasp([gq.Contact.pcwf(p, [-p[0], -p[1]], 0.3) for p in pts])
     assert g.planar
     r = g.distance("w1")
-    assert r.u.shape == (3,) and r.force_closure
-    assert g.grasp_matrix().shape == (3, 6)
+    assert r.force_closure and np.linalg.norm(r.u) == pytest.approx(1.0, rel=1e-12)
+    assert g.objective(r.u, "w1")[0] == pytest.approx(r.d, rel=1e-12)
+    G = g.grasp_matrix()
+    assert G.shape == (3, 6)  # a normal and a tangent column per contact
+    # the normal force's wrench of contact 0 in the invariant form (eqs. 28-32): torques about
+    # the centroid r0 (eq. 31), forces scaled by the mean distance R to it (eq. 32)
+    P = np.array(pts)
+    r0 = P.mean(axis=0)
+    R = np.linalg.norm(P - r0, axis=1).mean()
+    n0, d0 = -P[0], P[0] - r0
+    np.testing.assert_allclose(G[:, 0], [R * n0[0], R * n0[1], d0[0] * n0[1] - d0[1] * n0[0]], atol=1e-12)
+    assert g.length_scale == pytest.approx(R, rel=1e-12)
+    np.testing.assert_allclose(g.torque_origin, r0, atol=1e-15)
     s = gq.Grasp(
         [
             gq.Contact.sfce([0, 0, 1], [0, 0, -1], 0.3, 0.1),
             gq.Contact.sfcl([0, 0, -1], [0, 0, 1], 0.3, 0.1),
         ]
     )
-    assert s.grasp_matrix().shape == (6, 8)
-    assert s.min_singular_value() >= 0.0
-    assert 0.0 <= s.isotropy() <= 1.0
-    assert s.ellipsoid_volume() >= 0.0
+    G = s.grasp_matrix()
+    assert G.shape == (6, 8)  # normal, two tangents and the spin per soft finger
+    # the spin column is [0; n], not scaled by R (docs/design.md, soft fingers)
+    np.testing.assert_allclose(G[:, 3], [0, 0, 0, 0, 0, -1], atol=1e-12)
+    sv = np.linalg.svd(G, compute_uv=False)
+    assert s.min_singular_value() == pytest.approx(sv.min(), rel=1e-9, abs=1e-12)
+    assert s.isotropy() == pytest.approx(sv.min() / sv.max(), rel=1e-9, abs=1e-12)
+    assert s.ellipsoid_volume() == pytest.approx(math.pi**3 / 6 * np.prod(sv), rel=1e-9, abs=1e-12)
     assert s.distance("wm").force_closure  # antipodal soft fingers: spin friction resists twist
 
 
 @pytest.mark.parametrize(
-    "call, error",
+    "call, error, message",
     [
-        (lambda: gq.Contact.pcwf([math.nan, 0, 0], [0, 0, 1], 0.5), gq.NonFiniteError),
-        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 0], 0.5), gq.NotUnitError),
-        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 2], 0.5), gq.NotUnitError),
-        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 1], -0.5), gq.OutOfRangeError),
-        (lambda: gq.Contact.sfcl([0, 0, 0], [0, 0, 1], 0.5, -1.0), gq.OutOfRangeError),
+        (lambda: gq.Contact.pcwf([math.nan, 0, 0], [0, 0, 1], 0.5), gq.NonFiniteError, "points[0] is not finite (got NaN)"),
+        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 0], 0.5), gq.NotUnitError, "normals[0] has norm 0"),
+        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 2], 0.5), gq.NotUnitError, "normals[0] has norm 2"),
+        (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 1], -0.5), gq.OutOfRangeError, "mu[0] must be >= 0 (got -0.5)"),
+        (lambda: gq.Contact.sfcl([0, 0, 0], [0, 0, 1], 0.5, -1.0), gq.OutOfRangeError, "mu_s[0] must be >= 0 (got -1)"),
         (
             lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 1], 0.5, tangent=[0.6, 0, 0.8]),
             gq.NotOrthogonalError,
+            "tangents[0] is not orthogonal to the normal",
         ),
         (
             lambda: gq.Grasp([gq.Contact.fpc([1, 1, 1], [0, 0, 1]), gq.Contact.fpc([1, 1, 1], [1, 0, 0])]),
             gq.DegenerateError,
+            "contacts is degenerate",
         ),
-        (lambda: gq.Grasp([]), gq.EmptyError),
-        (lambda: cuboid(0, 0).distance("w3"), gq.UnknownNameError),
-        (lambda: gq.distance_batch(np.zeros((2, 3)), np.zeros((2, 3)), 0.5), gq.ShapeError),
+        (lambda: gq.Grasp([]), gq.EmptyError, "contacts is empty: at least 1 needed"),
+        (lambda: cuboid(0, 0).distance("w3"), gq.UnknownNameError, 'criterion "w3" is not known'),
+        (lambda: gq.Contact.sfcl([0, 0], [0, 1], 0.5, 0.1), gq.UnknownNameError, "planar grasps have no soft fingers"),
+        (
+            lambda: gq.distance_batch(np.zeros((2, 3)), np.zeros((2, 3)), 0.5),
+            gq.ShapeError,
+            "points has shape (2, 3), expected (B, m, 3) or (B, m, 2)",
+        ),
         (
             lambda: gq.distance_batch(*sphere_batch(2, 3), 0.5, threads=0),
             gq.OutOfRangeError,
+            "threads[0] must be >= 1 (got 0)",
         ),
     ],
 )
-def test_errors(call, error):
-    with pytest.raises(error):
+def test_errors(call, error, message):
+    with pytest.raises(error) as e:
         call()
-    assert issubclass(error, ValueError)
+    assert message in str(e.value)
+    # exactly that class: not a sibling kind
+    assert type(e.value) is error
 
 
 def test_enumeration_too_large():
@@ -218,4 +253,23 @@ def test_bad_tol_is_out_of_range_naming_tol(bad):
     ):
         with pytest.raises(gq.OutOfRangeError, match=r"tol\[0\] must be in \(0, 1\)"):
             call()
-    assert issubclass(gq.OutOfRangeError, ValueError)
+
+
+def test_return_u_decides_the_return_type():
+    p, n = sphere_batch(3, 4)
+    d = gq.distance_batch(p, n, 0.5)
+    assert isinstance(d, np.ndarray) and d.shape == (3,)
+    d2, u = gq.distance_batch(p, n, 0.5, return_u=True)
+    np.testing.assert_array_equal(d2, d)
+    for k in range(3):
+        g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
+        assert g.objective(u[k], "w1")[0] == pytest.approx(d[k], rel=1e-9, abs=1e-12)
+
+
+def test_names_are_parsed_in_any_case_by_the_core():
+    g = cuboid(40.0, 40.0)
+    assert g.distance("WM").d == g.distance("wm").d
+    p, n = sphere_batch(2, 4)
+    np.testing.assert_array_equal(gq.distance_batch(p, n, 0.5, contact="PCWF"), gq.distance_batch(p, n, 0.5))
+    assert gq.Contact.sfce([0, 0, 1], [0, 0, -1], 0.3, 0.1).model == "sfce"
+    assert gq.Contact.pcwf([1, 0], [-1, 0], 0.3).model == "pcwf"
