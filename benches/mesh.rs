@@ -1,6 +1,6 @@
-//! Criterion benches of the mesh capability. Targets (issue 5): loading a 100k-triangle mesh
-//! ≤ 0.2 s; sampling 10k contacts ≤ 10 ms; scoring 10k sampled 4-contact grasps on one object
-//! ≤ 0.2 s on 2 cores; one ZQ Example 2 hammer search trial ≤ 50 ms (the paper: 155 s).
+//! Criterion benches of the mesh capability: loading a 100k-triangle mesh, sampling 10k contacts,
+//! scoring 10k sampled 4-contact grasps on one object, and one ZQ Example 2 hammer search trial
+//! (the targets of issue 5 and the measurements are in docs/benchmarks.md).
 //!
 //! The 100k-triangle mesh (a UV sphere, 99 224 triangles) is generated here and written to a
 //! temporary binary STL and OBJ; nothing big is committed.

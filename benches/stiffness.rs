@@ -1,5 +1,5 @@
 //! Criterion benches of the stiffness quality measure (LBR Definition 2): a planar 3×3 `K` and a
-//! spatial 6×6 `K`, each with 8 object vertices. Target ≤ 2 µs median each.
+//! spatial 6×6 `K`, each with 8 object vertices (target and measurements: docs/benchmarks.md).
 //!
 //! `stiffness_quality/*` times `planar_quality` / `spatial_quality` on an already validated
 //! matrix (the hot path of a planner scoring many placements of one object);

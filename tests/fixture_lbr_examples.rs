@@ -1,6 +1,6 @@
 //! LBR section V, Examples 2–6, reproduced by the optimal-fixture search (to the paper's printed
 //! precision), and Example 3's graphical rule checked against the convex solve — including a
-//! triangle where the rule is not optimal (DESIGN.md, "Where the papers are loose").
+//! triangle where the rule is not optimal (docs/design.md, "Where the papers are loose").
 use graspq::fixture::three::min_rho2_exact;
 use graspq::fixture::{
     CombinationStatus, FingerCount, FixtureOptions, lbr_example2_polygon,

@@ -1,4 +1,4 @@
-//! LBR Example 1 with exact geometry (DESIGN.md errata): a regular pentagon of edge `a`, three
+//! LBR Example 1 with exact geometry (docs/design.md errata): a regular pentagon of edge `a`, three
 //! frictional fingers with `k_n = k_t = k`, one at the midpoint of `CD`, two on `AB` and `AE` at
 //! distance `λa` from `A`; `A` is opposite `CD`, `x ∥ CD`, origin at the centre. The object's
 //! vertices are the pentagon's five vertices.
@@ -63,7 +63,7 @@ fn q_of_lambda_rises_then_is_nearly_constant() {
         })
         .collect();
     // The paper says "increases monotonically on (0, 0.86)"; exactly, Q dips by < 1 % on
-    // [0, 0.1] (minimum near λ = 0.09) and then increases strictly (DESIGN.md errata).
+    // [0, 0.1] (minimum near λ = 0.09) and then increases strictly (docs/design.md errata).
     for w in qs.windows(2) {
         if w[0].0 >= 0.1 && w[1].0 <= 0.86 {
             assert!(w[1].1 > w[0].1, "Q not increasing at λ = {}", w[1].0);
@@ -134,7 +134,7 @@ fn matrix_matches_the_papers_rounded_entries() {
     assert!((alpha - 2.0).abs() < 1e-12 && (beta + 2.0).abs() < 1e-12);
     // Linear in λ: K13 at λ = 0.5 is the mean.
     assert!((kh[(0, 2)] - 0.5 * (k0[(0, 2)] + k1[(0, 2)])).abs() < 1e-12);
-    // The rounded matrix gives Q close to, but not exactly, the exact value (DESIGN.md errata).
+    // The rounded matrix gives Q close to, but not exactly, the exact value (docs/design.md errata).
     let rounded = nalgebra::Matrix3::new(3.0, 0.0, 0.17, 0.0, 3.0, 0.0, 0.17, 0.0, 1.92);
     let qr = planar_quality(&PlanarStiffness::new(rounded).unwrap(), &lbr_pentagon(1.0)).unwrap();
     assert!((qr.q - quality(1.0, 1.0, 1.0).q).abs() < 0.02);

@@ -1,4 +1,4 @@
-//! One test per input error the wrench API can produce (DESIGN.md "Bad input").
+//! One test per input error the wrench API can produce (docs/design.md "Bad input").
 #![allow(clippy::needless_range_loop)] // grid and fixed-size index loops read like the maths
 use graspq::GraspqError;
 use graspq::wrench::*;

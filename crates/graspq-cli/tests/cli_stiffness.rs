@@ -66,7 +66,7 @@ fn spatial_box_and_raw_matrix() {
     // The paper's rounded K: centre of compliance at y = −0.17/3.
     assert!((r["center"][1].as_f64().unwrap() + 0.17 / 3.0).abs() < 1e-12);
     // …and Q = 2.32k, not the paper's 2.34k: the paper's value follows from the exact geometry,
-    // not from its rounded matrix (DESIGN.md errata).
+    // not from its rounded matrix (docs/design.md errata).
     assert_eq!(format!("{:.2}", r["q"].as_f64().unwrap()), "2.32");
 }
 

@@ -146,7 +146,7 @@ pub fn run(out: &Path) -> Result<()> {
         g.rho_max < rho_rule - 1e-3,
     )?;
     outln!(
-        "  {:<10} (the rule is not optimal here: the convex solve beats it — see DESIGN.md)",
+        "  {:<10} (the rule is not optimal here: the convex solve beats it — see docs/design.md)",
         ""
     );
     picture(

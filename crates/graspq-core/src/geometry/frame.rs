@@ -13,7 +13,7 @@
 //! where `J = [[0, 1], [−1, 0]]`, `R0` is the orientation of the body frame relative to the world
 //! frame at the grasp configuration and `[x]^` the skew matrix (`[x]^ y = x × y`).
 //!
-//! **Erratum (DESIGN.md).** LBR print the spatial block as `R0ᵀ d_b R_w`, which is not even
+//! **Erratum (docs/design.md).** LBR print the spatial block as `R0ᵀ d_b R_w`, which is not even
 //! dimensionally a matrix. The form used here, `[R0 d_b]^ R_w`, is the one that follows from
 //! rigid-body kinematics (the old origin moves with `v = R_w v̄ + (R0 d_b) × ω`), that reduces to
 //! the planar block `J R0 d_b` for rotations about `z`, and that makes eq. 7 place the centre of
@@ -156,7 +156,7 @@ pub struct SpatialFrameChange {
 }
 
 impl SpatialFrameChange {
-    /// `T = [[R_w, [R0 d_b]^ R_w], [0, R_w]]` (LBR eq. 1 with the DESIGN.md erratum).
+    /// `T = [[R_w, [R0 d_b]^ R_w], [0, R_w]]` (LBR eq. 1 with the docs/design.md erratum).
     /// Errors: non-finite entries, or `r_w`/`r0` not rotations.
     pub fn new(d_b: Vector3<f64>, r_w: Matrix3<f64>, r0: Matrix3<f64>) -> Result<Self> {
         check_finite("d_b", d_b.as_slice())?;

@@ -6,7 +6,7 @@
 //! normalised to counter-clockwise, so a clockwise input gives the same fixtures with the same edge
 //! indices.
 //!
-//! Validation (DESIGN.md, "Bad input"): at least three vertices, all finite, no two coinciding,
+//! Validation (docs/design.md, "Bad input"): at least three vertices, all finite, no two coinciding,
 //! not all collinear, and no two edges crossing or touching other than adjacent edges at their
 //! shared vertex (the polygon is *simple*). Collinear consecutive edges (a vertex with a straight
 //! angle) are allowed.

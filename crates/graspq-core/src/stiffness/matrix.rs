@@ -1,7 +1,7 @@
 //! Validated grasp stiffness matrices (LBR section II): `K = D²Π(q0)`, symmetric positive
 //! definite for a stable grasp, in hybrid coordinates `K = [[K11, K12], [K12ᵀ, K22]]` (eq. 4).
 //!
-//! Validation (DESIGN.md, "Bad input"): every entry finite; symmetric within a relative
+//! Validation (docs/design.md, "Bad input"): every entry finite; symmetric within a relative
 //! tolerance [`SYMMETRY_TOLERANCE`] (the stored matrix is then the exact symmetric part
 //! `(K + Kᵀ)/2`); positive definite, i.e. every eigenvalue greater than
 //! [`DEFINITENESS_TOLERANCE`] times the largest one — otherwise the error names the first

@@ -263,7 +263,7 @@ mod tests {
 
     #[test]
     fn planar_centre_of_compliance_is_the_contact_centroid_for_equal_springs() {
-        // K11 = 3kI, K12 = kΣ(−y_i, x_i): the centre is the centroid (DESIGN.md, Example 1).
+        // K11 = 3kI, K12 = kΣ(−y_i, x_i): the centre is the centroid (docs/design.md, Example 1).
         let pts = [(1.0, 0.5), (-0.3, 0.2), (0.4, -1.0)];
         let k12 = Vector2::new(
             -pts.iter().map(|p| p.1).sum::<f64>(),

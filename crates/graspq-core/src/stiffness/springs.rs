@@ -277,7 +277,7 @@ mod tests {
 
     #[test]
     fn equal_springs_give_the_design_note_blocks() {
-        // k_n = k_t = k: K11 = nkI, K12 = kΣ(−y, x), K22 = kΣ|r|² (DESIGN.md).
+        // k_n = k_t = k: K11 = nkI, K12 = kΣ(−y, x), K22 = kΣ|r|² (docs/design.md).
         let pts = [Point2::new(1.0, 2.0), Point2::new(-0.5, 0.3)];
         let ns = [Vector2::new(0.6, 0.8), Vector2::new(-1.0, 0.0)];
         let k = planar_spring_stiffness(&pts, &ns, &[2.0], &[2.0]).unwrap();

@@ -282,8 +282,9 @@ pub fn distance_batch_with(
             }
         })
     };
-    // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take 30× the
-    // median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread idle.
+    // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take many times
+    // the median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread
+    // idle.
     // Building a grasp is cheap next to its distance, so the first bad grasp is found by a
     // pass of builds alone, and the error reported does not depend on the thread schedule.
     let run = || -> Result<Vec<(f64, Vec<f64>, bool)>> {

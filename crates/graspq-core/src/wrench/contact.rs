@@ -2,7 +2,7 @@
 //! friction (PCwF, eq. 2), soft finger with linear (SFCl, eq. 3) and elliptic (SFCe, eq. 4)
 //! torsion limits, each with its contact frame `{n, o, t}` (`n = o × t`).
 //!
-//! Inputs are validated here (DESIGN.md "Bad input"): non-finite numbers, normals whose norm
+//! Inputs are validated here (docs/design.md "Bad input"): non-finite numbers, normals whose norm
 //! differs from 1 by more than [`UNIT_TOLERANCE`] (relative; within it they are normalised),
 //! negative `μ` or `μ_s`, and tangents not orthogonal to the normal are errors.
 use crate::error::{GraspqError, Result};
