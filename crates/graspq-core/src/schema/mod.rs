@@ -62,3 +62,6 @@ pub use fixture::{FixtureDoc, FixtureStiffness};
 pub use grasp::{AnyGrasp, GraspDoc};
 pub use score::ScoreDoc;
 pub use stiffness::{StiffnessDoc, StiffnessProblem};
+
+#[cfg(test)]
+mod tests;

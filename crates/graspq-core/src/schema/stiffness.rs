@@ -114,7 +114,7 @@ impl StiffnessDoc {
                 n => Err(GraspqError::Shape {
                     item: "stiffness".into(),
                     expected: "3×3 (planar) or 6×6 (spatial)".into(),
-                    got: format!("{n} rows"),
+                    got: format!("{n}×{}", k.first().map_or(0, Vec::len)),
                 }),
             },
             (None, Some(c)) => match c.first().map(ContactIn::dim) {
