@@ -2,7 +2,7 @@
 //! maximum of `q_W(u)` over the unit sphere, with the worst direction `u*` and a certified
 //! upper bound.
 //!
-//! The objective is concave and positively homogeneous (DESIGN.md), which splits the problem:
+//! The objective is concave and positively homogeneous (docs/design.md), which splits the problem:
 //!
 //! 1. [`nearest_point`] (GJK/Wolfe) on `W_c^1`. If the origin is separated from the set, the
 //!    maximum over the sphere equals the maximum over the ball = the minimum-norm point of the

@@ -2,7 +2,7 @@
 //! method (Wolfe 1976) driven by a support oracle, i.e. GJK (Gilbert, Johnson & Keerthi 1988)
 //! with Wolfe's exact minor cycles on the corral.
 //!
-//! This is the non-force-closure branch of ZQ eqs. 36–37 (DESIGN.md): when `0 ∉ int W`,
+//! This is the non-force-closure branch of ZQ eqs. 36–37 (docs/design.md): when `0 ∉ int W`,
 //! `d(0, W) = max_{‖u‖≤1} q_W(u) = min_{x∈W} ‖x‖`, a convex problem. Every major iteration
 //! yields a certificate: the current corral point `x ∈ W` bounds the distance above by `‖x‖`;
 //! `u = x/‖x‖` bounds it below by `q_W(u) = min_{y∈W} uᵀy` (support value). The loop stops when
