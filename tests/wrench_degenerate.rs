@@ -93,9 +93,9 @@ fn check(cs: &[SpatialContact], ch: &Change, boundary: bool) -> Result<(), TestC
                 prop_assert!(x.bound - x.d <= opts.tol * x.d.abs(), "{:?} {:?}", crit, x);
             }
             // d is attained at u* (to the rounding of a value of the set's size)
-            let set = grasp.wrench_set(crit, Cone::Exact);
+            let q_at = |u: &Vector6<f64>| grasp.objective(u, crit, Cone::Exact).0;
             let zero = 1e-11 * set_size(grasp);
-            let q = set.q(&x.u.into());
+            let q = q_at(&x.u);
             prop_assert!(
                 (q - x.d).abs() <= zero.max(1e-12 * x.d.abs()),
                 "{:?} q(u*) {} vs d {}",
@@ -107,7 +107,7 @@ fn check(cs: &[SpatialContact], ch: &Change, boundary: bool) -> Result<(), TestC
             for k in 0..24 {
                 let u = probe_direction(k, &x.u);
                 prop_assert!(
-                    set.q(&u.into()) <= x.bound + zero,
+                    q_at(&u) <= x.bound + zero,
                     "{:?} q(u) above bound {:?}",
                     crit,
                     x
@@ -155,7 +155,7 @@ fn check(cs: &[SpatialContact], ch: &Change, boundary: bool) -> Result<(), TestC
 
 /// The extent of the grasp's wrench columns (the size of its `W_c^1`).
 fn set_size(g: &SpatialGrasp) -> f64 {
-    g.wrench_set(Criterion::W1, Cone::Exact).radius()
+    g.radius(Criterion::W1, Cone::Exact)
 }
 
 /// Directions to test `q ≤ bound` at: the coordinate axes, both signs, and perturbations of `u*`.
@@ -515,10 +515,10 @@ fn check_planar(
             if x.certified {
                 prop_assert!(x.bound - x.d <= opts.tol * x.d.abs(), "{:?} {:?}", crit, x);
             }
-            let set = grasp.wrench_set(crit, Cone::Exact);
-            let zero = 1e-11 * grasp.wrench_set(Criterion::W1, Cone::Exact).radius();
+            let q_at = |u: [f64; 3]| grasp.objective(&u.into(), crit, Cone::Exact).0;
+            let zero = 1e-11 * grasp.radius(Criterion::W1, Cone::Exact);
             prop_assert!(
-                (set.q(&x.u.into()) - x.d).abs() <= zero.max(1e-12 * x.d.abs()),
+                (q_at(x.u.into()) - x.d).abs() <= zero.max(1e-12 * x.d.abs()),
                 "{:?} {:?}",
                 crit,
                 x
@@ -526,7 +526,7 @@ fn check_planar(
             for k in 0..6 {
                 let mut e = [0.0; 3];
                 e[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
-                prop_assert!(set.q(&e) <= x.bound + zero, "{:?} {:?}", crit, x);
+                prop_assert!(q_at(e) <= x.bound + zero, "{:?} {:?}", crit, x);
             }
             if boundary {
                 prop_assert!(
@@ -537,7 +537,7 @@ fn check_planar(
                 );
             }
         }
-        let slack = 1e-11 * h.wrench_set(Criterion::W1, Cone::Exact).radius();
+        let slack = 1e-11 * h.radius(Criterion::W1, Cone::Exact);
         let la = scale * a.d;
         prop_assert!(
             b.d <= scale * a.bound + slack && la <= b.bound + slack,

@@ -19,13 +19,32 @@ fn random_unit<const D: usize>(rng: &mut impl Rng) -> [f64; D] {
     }
 }
 
+/// `q(u)` and its minimising wrench (a supergradient, ZQ eqs. 46–47) of one grasp's set.
+type Oracle<const D: usize> = dyn Fn(&[f64; D]) -> (f64, [f64; D]);
+
+/// The grasp's objective (eqs. 38–40) as an [`Oracle`].
+fn spatial_oracle(g: &SpatialGrasp, crit: Criterion) -> impl Fn(&[f64; 6]) -> (f64, [f64; 6]) + '_ {
+    move |u| {
+        let (q, x) = g.objective(&(*u).into(), crit, Cone::Exact);
+        (q, x.into())
+    }
+}
+
+/// The planar grasp's objective as an [`Oracle`].
+fn planar_oracle(g: &PlanarGrasp, crit: Criterion) -> impl Fn(&[f64; 3]) -> (f64, [f64; 3]) + '_ {
+    move |u| {
+        let (q, x) = g.objective(&(*u).into(), crit, Cone::Exact);
+        (q, x.into())
+    }
+}
+
 /// Best of `samples` random directions, each of the best 8 refined by projected supergradient
 /// ascent with backtracking (an independent local method).
-fn sampled_best<const D: usize>(set: &WrenchSet<'_, D>, samples: usize, rng: &mut impl Rng) -> f64 {
+fn sampled_best<const D: usize>(set: &Oracle<D>, samples: usize, rng: &mut impl Rng) -> f64 {
     let mut cands: Vec<(f64, [f64; D])> = (0..samples)
         .map(|_| {
             let u = random_unit::<D>(rng);
-            (set.q(&u), u)
+            (set(&u).0, u)
         })
         .collect();
     cands.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -33,7 +52,7 @@ fn sampled_best<const D: usize>(set: &WrenchSet<'_, D>, samples: usize, rng: &mu
     for &(mut q, mut u) in cands.iter().take(8) {
         let mut step = 0.1;
         for _ in 0..400 {
-            let (qu, x) = set.q_argmin(&u);
+            let (qu, x) = set(&u);
             assert!((qu - q).abs() < 1e-9 * (1.0 + q.abs()));
             let gu: f64 = (0..D).map(|k| x[k] * u[k]).sum();
             let mut g = x;
@@ -48,7 +67,7 @@ fn sampled_best<const D: usize>(set: &WrenchSet<'_, D>, samples: usize, rng: &mu
                 }
                 let n = c.iter().map(|v| v * v).sum::<f64>().sqrt();
                 let c = c.map(|v| v / n);
-                let qc = set.q(&c);
+                let qc = set(&c).0;
                 if qc > q {
                     (u, q, moved) = (c, qc, true);
                     step *= 1.5;
@@ -65,10 +84,10 @@ fn sampled_best<const D: usize>(set: &WrenchSet<'_, D>, samples: usize, rng: &mu
     best
 }
 
-fn check<const D: usize>(name: &str, set: &WrenchSet<'_, D>, d: &Distance<D>, rng: &mut impl Rng) {
+fn check<const D: usize>(name: &str, set: &Oracle<D>, d: &Distance<D>, rng: &mut impl Rng) {
     let u: [f64; D] = d.u.into();
     assert!(
-        (set.q(&u) - d.d).abs() <= 1e-12 * (1.0 + d.d.abs()),
+        (set(&u).0 - d.d).abs() <= 1e-12 * (1.0 + d.d.abs()),
         "{name}: q(u*) != d"
     );
     assert!(d.bound >= d.d);
@@ -116,7 +135,7 @@ fn spatial_random_grasps_beat_dense_sampling() {
             fc += d.force_closure as usize;
             check(
                 &format!("case {case} {crit:?}"),
-                &g.wrench_set(crit, Cone::Exact),
+                &spatial_oracle(&g, crit),
                 &d,
                 &mut rng,
             );
@@ -178,48 +197,6 @@ fn loose_tolerance_keeps_the_value() {
     );
 }
 
-/// Newton's method on the KKT system converges from a perturbed optimum back to the certified
-/// value, including faces where a whole friction disc touches (4-contact `W_c^M`).
-#[test]
-fn active_set_newton_recovers_the_optimum() {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
-    let (mut eligible, mut checked) = (0, 0);
-    for case in 0..60 {
-        let g = random_spatial(case, &mut rng);
-        for crit in [Criterion::W1, Criterion::WM] {
-            let d = g.distance(crit);
-            if !d.force_closure || !d.certified {
-                continue;
-            }
-            eligible += 1;
-            let set = g.wrench_set(crit, Cone::Exact);
-            let r = -d.d;
-            let mut nu: [f64; 6] = (-d.u).into();
-            let kick = random_unit::<6>(&mut rng);
-            for k in 0..6 {
-                nu[k] += 1e-4 * kick[k];
-            }
-            let (_, h) = active_set::active_set_newton(&set, nu, 1e-2 * r);
-            assert!(
-                h >= r * (1.0 - 1e-10),
-                "case {case} {crit:?}: {h} below {r}"
-            );
-            if h <= r * (1.0 + 1e-12) {
-                checked += 1;
-            }
-        }
-    }
-    assert!(
-        eligible >= 30,
-        "only {eligible} certified force-closure cases"
-    );
-    // 60 of 61 at the time of writing; the miss still returns a valid upper bound (asserted).
-    assert!(
-        checked * 100 >= eligible * 95,
-        "Newton recovered only {checked} of {eligible} optima"
-    );
-}
-
 #[test]
 fn planar_random_grasps_beat_dense_sampling() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
@@ -238,7 +215,7 @@ fn planar_random_grasps_beat_dense_sampling() {
             assert!(d.certified, "planar case {case}");
             check(
                 &format!("planar {case} {crit:?}"),
-                &g.wrench_set(crit, Cone::Exact),
+                &planar_oracle(&g, crit),
                 &d,
                 &mut rng,
             );

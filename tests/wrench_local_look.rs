@@ -3,7 +3,7 @@
 //! more than the certified distance; and from the worst direction of a nearby grasp it finds
 //! the worst direction of the grasp itself — exactly on a flat facet of the wrench set.
 use graspq::wrench::*;
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector6};
 use rand::{Rng, SeedableRng};
 
 fn random_unit3(rng: &mut impl Rng) -> Vector3<f64> {
@@ -65,18 +65,16 @@ fn the_look_never_claims_more_than_the_certified_distance() {
             let da = a.distance(criterion);
             let db = b.distance(criterion);
             fc += usize::from(db.force_closure);
-            let cols = b.columns();
             // from the nearby grasp's worst direction, and from a random one
             let u_rand = {
                 let v: [f64; 6] = std::array::from_fn(|_| rng.random::<f64>() - 0.5);
-                let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-                v.map(|x| x / n)
+                Vector6::from(v).normalize()
             };
-            for u in [da.u.into(), u_rand] {
-                let (v, q) = local_worst_direction(cols, criterion, Cone::Exact, &u);
-                let vn = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            for u in [da.u, u_rand] {
+                let (v, q) = b.local_worst_direction(&u, criterion, Cone::Exact);
+                let vn = v.norm();
                 assert!((vn - 1.0).abs() < 1e-12, "case {case}: |v| = {vn}");
-                let (qv, _) = b.objective(&v.into(), criterion, Cone::Exact);
+                let (qv, _) = b.objective(&v, criterion, Cone::Exact);
                 assert!((qv - q).abs() <= 1e-12 * (1.0 + q.abs()), "case {case}");
                 assert!(
                     q <= db.bound + 1e-12 * db.d.abs(),
@@ -89,7 +87,7 @@ fn the_look_never_claims_more_than_the_certified_distance() {
                     db.bound,
                     db.bound + 1e-3,
                 ] {
-                    if distance_exceeds(cols, criterion, Cone::Exact, &u, thr) {
+                    if b.exceeds_near(&u, thr, criterion, Cone::Exact) {
                         claims += 1;
                         assert!(thr < db.bound, "case {case}: exceeds {thr} ≥ {}", db.bound);
                     }
@@ -124,7 +122,7 @@ fn the_look_finds_the_worst_direction_of_a_nearby_grasp() {
         if !(da.force_closure && db.force_closure) {
             continue;
         }
-        let (_, q) = local_worst_direction(b.columns(), Criterion::W1, Cone::Exact, &da.u.into());
+        let (_, q) = b.local_worst_direction(&da.u, Criterion::W1, Cone::Exact);
         let rel = (db.d - q) / db.d.abs();
         assert!(
             rel >= -1e-9,
@@ -159,23 +157,16 @@ fn a_hint_that_is_not_a_unit_direction_is_normalised_or_ignored() {
     let (g, _) = grasp_pair(&mut rng, 4, ContactModel::Pcwf { mu: 0.5 }, 0.0);
     let d = g.distance(Criterion::W1);
     assert!(d.force_closure, "{d:?}");
-    let cols = g.columns();
     for bad in [[0.0; 6], [f64::NAN; 6], [1e-300; 6]] {
-        assert!(!distance_exceeds(
-            cols,
-            Criterion::W1,
-            Cone::Exact,
-            &bad,
-            -1e9
-        ));
-        let (_, q) = local_worst_direction(cols, Criterion::W1, Cone::Exact, &bad);
+        let bad = Vector6::from(bad);
+        assert!(!g.exceeds_near(&bad, -1e9, Criterion::W1, Cone::Exact));
+        let (_, q) = g.local_worst_direction(&bad, Criterion::W1, Cone::Exact);
         assert_eq!(q, f64::NEG_INFINITY);
     }
     // a scaled hint looks exactly as its unit direction does
-    let u: [f64; 6] = d.u.into();
-    let twice = u.map(|x| 2.0 * x);
+    let twice = 2.0 * d.u;
     assert_eq!(
-        local_worst_direction(cols, Criterion::W1, Cone::Exact, &twice),
-        local_worst_direction(cols, Criterion::W1, Cone::Exact, &u)
+        g.local_worst_direction(&twice, Criterion::W1, Cone::Exact),
+        g.local_worst_direction(&d.u, Criterion::W1, Cone::Exact)
     );
 }

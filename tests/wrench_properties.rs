@@ -135,11 +135,11 @@ proptest! {
             // d1 = dM for non-force-closure grasps
             prop_assert!((d1.d - dm.d).abs() <= 1e-9 * d1.d.max(1.0));
             // independent check: the minimum-norm point of W_c^1 as an SOCP, solved by clarabel
-            let socp = min_norm_socp(g.columns());
+            let socp = min_norm_socp(&g);
             prop_assert!((socp - d1.d).abs() <= 1e-6 * d1.d.max(1e-3), "SOCP {} vs {}", socp, d1.d);
-            let set = g.wrench_set(Criterion::W1, Cone::Exact);
             // and q(u*) = d, with ‖u*‖ = 1
-            prop_assert!((set.q(&d1.u.into()) - d1.d).abs() <= 1e-12 * d1.d.max(1.0));
+            let q = g.objective(&d1.u, Criterion::W1, Cone::Exact).0;
+            prop_assert!((q - d1.d).abs() <= 1e-12 * d1.d.max(1.0));
             prop_assert!((d1.u.norm() - 1.0).abs() < 1e-12);
         }
     }
@@ -147,17 +147,40 @@ proptest! {
 
 /// `min ‖Σ_i G_i f_i‖` over contact forces in the exact cones (eqs. 1–4, 12–22) with normal
 /// components summing to 1 — the distance of the origin from `W_c^1`, as a second-order cone
-/// program for clarabel: variables `[t, w (6), f_i…, e_i (SFCl)]`.
-fn min_norm_socp(cols: &[ContactColumns<6>]) -> f64 {
+/// program for clarabel: variables `[t, w (6), f_i…, e_i (SFCl)]`. The columns of each `G_i`
+/// are read from the grasp matrix `G = [G_1 … G_m]` (ZQ section 2.1).
+fn min_norm_socp(grasp: &SpatialGrasp) -> f64 {
     use clarabel::algebra::CscMatrix;
     use clarabel::solver::{
         DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT::*,
     };
+    struct Cols {
+        g: Vec<[f64; 6]>,
+        model: ContactModel,
+    }
+    let gm = grasp.grasp_matrix();
+    let mut j = 0;
+    let cols: Vec<Cols> = grasp
+        .contacts()
+        .iter()
+        .map(|c| {
+            let n = match c.model {
+                ContactModel::Fpc => 1,
+                ContactModel::Pcwf { .. } => 3,
+                _ => 4,
+            };
+            let g = (j..j + n)
+                .map(|k| std::array::from_fn(|r| gm[(r, k)]))
+                .collect();
+            j += n;
+            Cols { g, model: c.model }
+        })
+        .collect();
     let mut nvar = 7;
     let mut offs = Vec::new();
-    for c in cols {
+    for c in &cols {
         offs.push(nvar);
-        nvar += c.ncols() + usize::from(matches!(c.model, ContactModel::Sfcl { .. }));
+        nvar += c.g.len() + usize::from(matches!(c.model, ContactModel::Sfcl { .. }));
     }
     let mut rows: Vec<Vec<(usize, f64)>> = Vec::new();
     let mut b = Vec::new();
@@ -166,9 +189,8 @@ fn min_norm_socp(cols: &[ContactColumns<6>]) -> f64 {
     for k in 0..6 {
         let mut r = vec![(1 + k, 1.0)];
         for (c, &o) in cols.iter().zip(&offs) {
-            let g = [c.a, c.b, c.c, c.s];
-            for j in 0..c.ncols() {
-                r.push((o + j, -g[j][k]));
+            for (j, col) in c.g.iter().enumerate() {
+                r.push((o + j, -col[k]));
             }
         }
         rows.push(r);
@@ -265,14 +287,14 @@ fn planar_grasps_use_the_same_machinery() {
     assert!(d.force_closure && d.certified);
     assert_eq!(d.u.len(), 3);
     // exact value: the nearest boundary of conv{R n_i ± μ R t_i, ...}: checked against sampling
-    let set = g.wrench_set(Criterion::W1, Cone::Exact);
+    let q = |u: [f64; 3]| g.objective(&u.into(), Criterion::W1, Cone::Exact).0;
     let best = (0..200000)
         .map(|k| {
             let th = std::f64::consts::PI * (k as f64 + 0.5) / 200000.0;
             (0..64)
                 .map(|j| {
                     let ph = std::f64::consts::TAU * j as f64 / 64.0;
-                    set.q(&[th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()])
+                    q([th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()])
                 })
                 .fold(f64::NEG_INFINITY, f64::max)
         })

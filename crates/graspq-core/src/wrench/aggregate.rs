@@ -93,7 +93,7 @@ pub fn q_wm_enumerated(q: &[f64]) -> Result<f64> {
 }
 
 /// The objective of eq. 36 or 37 at `u` (not necessarily unit) and its gradient (eqs. 46–47).
-pub fn objective<const D: usize>(
+pub(crate) fn objective<const D: usize>(
     cols: &[ContactColumns<D>],
     u: &[f64; D],
     criterion: Criterion,
@@ -131,7 +131,7 @@ pub fn objective<const D: usize>(
 
 /// A grasp wrench set given by its support mapping (max form `h(ν) = max_{x∈W} νᵀx`).
 #[derive(Debug, Clone, Copy)]
-pub struct WrenchSet<'a, const D: usize> {
+pub(crate) struct WrenchSet<'a, const D: usize> {
     /// The contacts' wrench columns.
     pub cols: &'a [ContactColumns<D>],
     /// `W_c^1` or `W_c^M`.
@@ -172,44 +172,6 @@ impl<const D: usize> WrenchSet<'_, D> {
                 if any { (pos, xpos) } else { best }
             }
         }
-    }
-
-    /// Like [`WrenchSet::support`], also naming the *piece* of the set that supports `ν`: the
-    /// contact `i` (bit `i`) for `W_c^1`, the subset `S` of contacts whose Minkowski sum supports
-    /// it for `W_c^M` (eqs. 39–40). Needs `m ≤ 64`.
-    #[inline]
-    pub fn support_piece(&self, nu: &[f64; D]) -> (f64, [f64; D], u64) {
-        let mut best = (f64::NEG_INFINITY, [0.0; D], 0u64);
-        let (mut pos, mut xpos, mut mask) = (0.0, [0.0; D], 0u64);
-        for (i, c) in self.cols.iter().enumerate() {
-            let (h, x) = contact_support(c, nu, self.cone);
-            if h > best.0 {
-                best = (h, x, 1u64 << (i % 64));
-            }
-            if h > 0.0 {
-                pos += h;
-                xpos = axpy(&xpos, 1.0, &x);
-                mask |= 1u64 << (i % 64);
-            }
-        }
-        match self.criterion {
-            Criterion::WM if mask != 0 => (pos, xpos, mask),
-            _ => best,
-        }
-    }
-
-    /// Support value and point of one piece (a contact subset, bit mask) in direction `ν`.
-    #[inline]
-    pub fn piece_support(&self, mask: u64, nu: &[f64; D]) -> (f64, [f64; D]) {
-        let (mut h, mut x) = (0.0, [0.0; D]);
-        for (i, c) in self.cols.iter().enumerate().take(64) {
-            if mask & (1u64 << i) != 0 {
-                let (hi, xi) = contact_support(c, nu, self.cone);
-                h += hi;
-                x = axpy(&x, 1.0, &xi);
-            }
-        }
-        (h, x)
     }
 
     /// Per-contact support values `h_i(ν)`.

@@ -147,7 +147,7 @@ fn local_look<const D: usize>(
 /// bound of the maximum over the sphere, so `true` is never wrong; `false` means only that the
 /// look could not tell. Used to reject line-search points of grasp searches without the global
 /// certificate ([`crate::grasp_search::optimizer`]).
-pub fn distance_exceeds<const D: usize>(
+pub(crate) fn distance_exceeds<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     cone: Cone,
@@ -172,7 +172,7 @@ pub fn distance_exceeds<const D: usize>(
 /// usually the worst direction of the nearby local maximum (exactly so on a flat facet of `W`),
 /// but it is not certified: `q` is only a lower bound of `d(0, W)`. Grasp searches take their
 /// gradient samples from it ([`crate::grasp_search::optimizer`]).
-pub fn local_worst_direction<const D: usize>(
+pub(crate) fn local_worst_direction<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     cone: Cone,
@@ -215,7 +215,7 @@ fn power_of_two(x: f64) -> (f64, f64) {
 /// homogeneous of degree one in `W` (ZQ Theorem 1's `G' = λG`), the scaling is exact, and
 /// every tolerance below is then relative to the set's size. Lengths of 1e±100, friction
 /// coefficients of 1e13 and torsion coefficients of 1e6 give the same digits as unit ones.
-pub fn distance_of<const D: usize>(
+pub(crate) fn distance_of<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     opts: &DistanceOptions,

@@ -2,7 +2,9 @@
 //! distances), 38–40 (objectives), 46–47 (gradients) and eq. 48 (linearised cones).
 use super::aggregate::{Criterion, WrenchSet, objective, q_wm_enumerated};
 use super::classic::ClassicMetrics;
-use super::distance::{Distance, DistanceOptions, distance_of};
+use super::distance::{
+    Distance, DistanceOptions, distance_exceeds, distance_of, local_worst_direction,
+};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use super::support::{Cone, contact_q, linearised_generators};
 use crate::error::{GraspqError, Result};
@@ -89,8 +91,53 @@ macro_rules! grasp_api {
                 q_wm_enumerated(&q_vector(self.columns(), &(*u).into(), cone))
             }
 
-            /// The set's support mapping (max form), for callers building their own geometry.
-            pub fn wrench_set(&self, criterion: Criterion, cone: Cone) -> WrenchSet<'_, $d> {
+            /// The support function of `W_c^1` or `W_c^M` in max form, `h_W(ν) = max_{x∈W} νᵀx
+            /// = −q_W(−ν)` (eq. 9 with eqs. 38–40), and a maximiser `x ∈ W`.
+            pub fn support(
+                &self,
+                nu: &SVector<f64, $d>,
+                criterion: Criterion,
+                cone: Cone,
+            ) -> (f64, SVector<f64, $d>) {
+                let (h, x) = self.wrench_set(criterion, cone).support(&(*nu).into());
+                (h, SVector::from(x))
+            }
+
+            /// An upper bound of `‖x‖` over `W_c^1` or `W_c^M` (the scale against which the
+            /// distances' "zero", [`super::aggregate::ZERO`], is measured).
+            pub fn radius(&self, criterion: Criterion, cone: Cone) -> f64 {
+                self.wrench_set(criterion, cone).radius()
+            }
+
+            /// Whether `d(0, W) > threshold` is shown by a value `q` attains near `u` (a worst
+            /// direction of a nearby grasp): never a wrong `true`, `false` when the look cannot
+            /// tell. Grasp searches reject line-search points with it
+            /// ([`crate::grasp_search::optimizer`]).
+            pub fn exceeds_near(
+                &self,
+                u: &SVector<f64, $d>,
+                threshold: f64,
+                criterion: Criterion,
+                cone: Cone,
+            ) -> bool {
+                distance_exceeds(self.columns(), criterion, cone, &(*u).into(), threshold)
+            }
+
+            /// The best direction of a local look near `u` and its value `q` (attained, so a
+            /// lower bound of `d(0, W)`; not certified): `u` and the supporting normals where
+            /// the rays from the origin along `∓u` leave `W`.
+            pub fn local_worst_direction(
+                &self,
+                u: &SVector<f64, $d>,
+                criterion: Criterion,
+                cone: Cone,
+            ) -> (SVector<f64, $d>, f64) {
+                let (v, q) = local_worst_direction(self.columns(), criterion, cone, &(*u).into());
+                (SVector::from(v), q)
+            }
+
+            /// The set's support mapping on fixed-size arrays (the algorithms' own interface).
+            pub(crate) fn wrench_set(&self, criterion: Criterion, cone: Cone) -> WrenchSet<'_, $d> {
                 WrenchSet {
                     cols: self.columns(),
                     criterion,

@@ -43,7 +43,7 @@ impl<const N: usize> TorqueFrame<SVector<f64, N>> {
 
 /// The wrench columns of one contact in a `D`-dimensional wrench space.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactColumns<const D: usize> {
+pub(crate) struct ContactColumns<const D: usize> {
     /// Wrench of a unit normal force.
     pub a: [f64; D],
     /// Wrench of a unit tangential force along the first tangent `o`.
@@ -311,7 +311,7 @@ impl SpatialGrasp {
     }
 
     /// The wrench columns of every contact.
-    pub fn columns(&self) -> &[ContactColumns<6>] {
+    pub(crate) fn columns(&self) -> &[ContactColumns<6>] {
         &self.columns
     }
 
@@ -322,7 +322,7 @@ impl SpatialGrasp {
 }
 
 /// `G = [G_1 … G_m]` from the columns (`D × Σ ncols`).
-pub fn grasp_matrix_of<const D: usize>(cols: &[ContactColumns<D>]) -> DMatrix<f64> {
+pub(crate) fn grasp_matrix_of<const D: usize>(cols: &[ContactColumns<D>]) -> DMatrix<f64> {
     let k: usize = cols.iter().map(|c| c.ncols()).sum();
     let mut g = DMatrix::zeros(D, k);
     let mut j = 0;
@@ -422,7 +422,7 @@ impl PlanarGrasp {
     }
 
     /// The wrench columns of every contact.
-    pub fn columns(&self) -> &[ContactColumns<3>] {
+    pub(crate) fn columns(&self) -> &[ContactColumns<3>] {
         &self.columns
     }
 

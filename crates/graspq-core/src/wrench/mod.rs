@@ -4,9 +4,11 @@
 //! * [`grasp_matrix`] — `G_i`, invariant (eqs. 28–32) and classic (eqs. 5–7) forms.
 //! * [`support`] — support functions `q_{W_i}` (eqs. 42–45, 48) and their gradients (46–47).
 //! * [`aggregate`] — `W_c^1` (eq. 38) and `W_c^M` (eqs. 39–40, `O(m)` and by enumeration).
-//! * [`nearest_point`], [`inscribed_radius`], [`distance`] — the certified global maximiser.
+//! * [`distance`] — the certified global maximiser (internally: GJK/Wolfe `nearest_point`,
+//!   the inner polytope `inscribed_radius` from an `initial_simplex`, the KKT Newton polish
+//!   `active_set`, the `coaxial` slice; see `docs/design.md`).
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
-pub mod active_set;
+pub(crate) mod active_set;
 pub mod aggregate;
 pub mod batch;
 pub mod classic;
@@ -17,21 +19,18 @@ pub mod grasp;
 pub mod grasp_matrix;
 mod initial_simplex;
 mod inner_hull;
-pub mod inscribed_radius;
-pub mod linalg;
-pub mod nearest_point;
-pub mod polish;
-pub mod ray_exit;
+pub(crate) mod inscribed_radius;
+pub(crate) mod linalg;
+pub(crate) mod nearest_point;
+pub(crate) mod polish;
+pub(crate) mod ray_exit;
 pub mod support;
 
-pub use aggregate::{
-    Criterion, MAX_ENUMERATION_CONTACTS, WrenchSet, objective, q_w1, q_wm, q_wm_enumerated,
-};
+pub use aggregate::{Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated};
 pub use batch::{BatchContact, BatchSpec, check_threads, distance_batch, distance_batch_with};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
-pub use distance::{
-    Distance, DistanceOptions, distance_exceeds, distance_of, local_worst_direction,
-};
-pub use grasp_matrix::{ContactColumns, MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
-pub use support::{Cone, contact_q, contact_support, linearised_generators};
+pub use distance::{Distance, DistanceOptions};
+pub(crate) use distance::{distance_exceeds, local_worst_direction};
+pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
+pub use support::Cone;

@@ -52,7 +52,7 @@ impl Cone {
 /// `h_i(ν) = max_{x∈W_i} νᵀx` and a maximiser, in closed form for the exact cones (the max-form
 /// of ZQ eqs. 42–45) or by eq. 48 for linearised ones.
 #[inline]
-pub fn contact_support<const D: usize>(
+pub(crate) fn contact_support<const D: usize>(
     c: &ContactColumns<D>,
     nu: &[f64; D],
     cone: Cone,
@@ -174,7 +174,7 @@ fn linearised<const D: usize>(
 ///   `e = √(yᵀQy)`.
 ///
 /// `None` where `h_i` is not twice differentiable (`τ = 0`, `e = 0`, a rim/tip tie).
-pub fn support_hessian<const D: usize>(
+pub(crate) fn support_hessian<const D: usize>(
     c: &ContactColumns<D>,
     nu: &[f64; D],
     cone: Cone,
@@ -254,7 +254,7 @@ pub fn support_hessian<const D: usize>(
 /// ZQ's `q_{W_i}(u)` (eqs. 42–45, or 48 linearised) and its gradient (eqs. 46–47: the minimising
 /// wrench).
 #[inline]
-pub fn contact_q<const D: usize>(
+pub(crate) fn contact_q<const D: usize>(
     c: &ContactColumns<D>,
     u: &[f64; D],
     cone: Cone,
@@ -264,7 +264,10 @@ pub fn contact_q<const D: usize>(
 }
 
 /// The `N` (plus spin tips) generators of a linearised primitive wrench set (eq. 48).
-pub fn linearised_generators<const D: usize>(c: &ContactColumns<D>, edges: usize) -> Vec<[f64; D]> {
+pub(crate) fn linearised_generators<const D: usize>(
+    c: &ContactColumns<D>,
+    edges: usize,
+) -> Vec<[f64; D]> {
     let m = c.model;
     match m {
         ContactModel::Fpc => vec![c.a],
