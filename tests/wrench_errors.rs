@@ -1,4 +1,4 @@
-//! One test per input error the wrench API can produce (DESIGN.md "Bad input").
+//! One test per input error the wrench API can produce (docs/design.md "Bad input").
 #![allow(clippy::needless_range_loop)] // grid and fixed-size index loops read like the maths
 use graspq::GraspqError;
 use graspq::wrench::*;
@@ -134,7 +134,7 @@ fn batch_shape_and_indexed_errors() {
         tangents: None,
         mu: &[0.5],
         mu_s: &[0.0],
-        contact: BatchContact::Pcwf,
+        contact: ContactKind::Pcwf,
         torque_origin: None,
         length_scale: None,
         criterion: Criterion::W1,

@@ -13,6 +13,8 @@
 //!   for the best contacts (parametric and on meshes).
 //! * [`draw`] — pictures: a grasp in orthographic views (SVG) and as a 3-D scene (PLY), heat
 //!   maps (ZQ Fig. 4), line plots; the SVG writing the fixture pictures share.
+//! * [`schema`] — the JSON documents the CLI reads, one schema: `serde` input types and their
+//!   conversion into validated objects.
 //! * [`solve`] — the only module that talks to the conic solver (clarabel).
 //! * [`error`] — the one error type, [`GraspqError`].
 //! * [`limits`] — the largest requests accepted (checked before allocating).
@@ -27,6 +29,7 @@ pub mod geometry;
 pub mod grasp_search;
 pub mod limits;
 pub mod mesh;
+pub mod schema;
 pub mod solve;
 pub mod stiffness;
 pub mod wrench;

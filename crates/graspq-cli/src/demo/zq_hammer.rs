@@ -9,25 +9,18 @@
 //! the solid common to `S1`, `S2` and `S3` (the ellipsoid capped by the spheres), the handle
 //! `S4` is drawn from the head's centre plane `y = 0` to `y = 120` mm (the paper bounds only the
 //! contacts' `α`, to [40, 120]).
+use crate::error::{Result, write_text};
 use graspq_core::draw::{self, Body, DrawContact, PlyOptions, ViewOptions};
 use graspq_core::grasp_search::{
     ParamContact, SearchCriterion, SearchOptions, SearchResult, optimize_parametric,
 };
 use graspq_core::mesh::{Cylinder, Surface};
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector2};
 use std::path::Path;
 
 use graspq_core::grasp_search::{ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer as hammer};
 
-/// The search's start: the centre of every contact's parameter box — C1–C3 at their fixed
-/// parameters, C4 at (80, π/2), C5 at (80, 3π/2).
-fn box_centre(h: &[ParamContact]) -> Vec<f64> {
-    h.iter()
-        .flat_map(|c| c.bounds.iter().map(|&(lo, hi)| 0.5 * (lo + hi)))
-        .collect()
-}
-
-fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String> {
+fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<()> {
     let b = r.best_trial();
     outln!(
         "  {name:<10} {paper:>9.4} {:>10.4}   α4={:.1} β4={:.3} α5={:.1} β5={:.3}   {} trials, {:.3} s/trial",
@@ -43,13 +36,11 @@ fn row(name: &str, paper: f64, r: &SearchResult, secs: f64) -> Result<(), String
 }
 
 /// Writes `zq_hammer_grasp.svg` (three views) and `zq_hammer_grasp.ply` of the grasp `r`.
-fn pictures(out: &Path, h: &[ParamContact], r: &SearchResult, caption: &str) -> Result<(), String> {
-    let e = |e: graspq_core::GraspqError| e.to_string();
+fn pictures(out: &Path, h: &[ParamContact], r: &SearchResult, caption: &str) -> Result<()> {
     let parts: Vec<_> = h[..3].iter().map(|c| c.surface.clone()).collect();
-    let head = draw::solid_mesh(&parts, 48).map_err(e)?;
-    let handle = Cylinder::new(Point3::origin(), (8.0, 10.0), (0.0, 120.0))
-        .and_then(|c| c.to_mesh(24))
-        .map_err(e)?;
+    let head = draw::solid_mesh(&parts, 48)?;
+    let handle = Cylinder::new(Point3::origin(), Vector2::new(8.0, 10.0), (0.0, 120.0))
+        .and_then(|c| c.to_mesh(24))?;
     let bodies = [
         Body {
             mesh: &handle,
@@ -61,7 +52,7 @@ fn pictures(out: &Path, h: &[ParamContact], r: &SearchResult, caption: &str) -> 
         },
     ];
     let models: Vec<_> = h.iter().map(|c| c.model).collect();
-    let mut contacts = DrawContact::from_frames(&r.frames, &models).map_err(e)?;
+    let mut contacts = DrawContact::from_frames(&r.frames, &models)?;
     for (c, s) in contacts.iter_mut().zip(["S1", "S2", "S3", "S4", "S4"]) {
         c.note = format!("on {s}");
     }
@@ -71,23 +62,22 @@ fn pictures(out: &Path, h: &[ParamContact], r: &SearchResult, caption: &str) -> 
         unit: "mm".into(),
         ..Default::default()
     };
-    let svg = draw::views_svg(&bodies, &contacts, &opts).map_err(e)?;
+    let svg = draw::views_svg(&bodies, &contacts, &opts)?;
     let path = out.join("zq_hammer_grasp.svg");
-    crate::svg::write(&path, &svg)?;
+    write_text(&path, &svg)?;
     outln!("  wrote {}", path.display());
-    let ply = draw::ply(&bodies, &contacts, &PlyOptions::default()).map_err(e)?;
+    let ply = draw::ply(&bodies, &contacts, &PlyOptions::default())?;
     let path = out.join("zq_hammer_grasp.ply");
-    crate::svg::write(&path, &ply)?;
+    write_text(&path, &ply)?;
     outln!("  wrote {}", path.display());
     Ok(())
 }
 
 /// Runs the hammer search, prints paper vs computed and draws the grasp found.
-pub fn run(out: &Path) -> Result<(), String> {
+pub fn run(out: &Path) -> Result<()> {
     outln!("\nZQ Example 2 — hammer grasp search (certified d, minimised over C4, C5)");
     outln!("  {:<10} {:>9} {:>10}", "criterion", "paper", "graspq");
     let h = hammer();
-    let x0 = box_centre(&h);
     let w1 = SearchOptions {
         criterion: SearchCriterion::w1(),
         starts: 16,
@@ -96,7 +86,9 @@ pub fn run(out: &Path) -> Result<(), String> {
         ..Default::default()
     };
     let t = std::time::Instant::now();
-    let r1 = optimize_parametric(&h, &x0, &w1).map_err(|e| e.to_string())?;
+    // from the centre of every contact's parameter box: C1–C3 at their fixed parameters, C4 at
+    // (80, π/2), C5 at (80, 3π/2)
+    let r1 = optimize_parametric(&h, None, &w1)?;
     row(
         "d(W_c^1)",
         ZQ_HAMMER_PAPER_W1,
@@ -110,7 +102,7 @@ pub fn run(out: &Path) -> Result<(), String> {
         ..w1
     };
     let t = std::time::Instant::now();
-    let rm = optimize_parametric(&h, &r1.best_trial().params, &wm).map_err(|e| e.to_string())?;
+    let rm = optimize_parametric(&h, Some(&r1.best_trial().params), &wm)?;
     row(
         "d(W_c^M)",
         ZQ_HAMMER_PAPER_WM,

@@ -92,7 +92,7 @@ fn inside(part: &Primitive, p: &Point3<f64>) -> bool {
             rotation,
         }) => {
             let (q, _) = local(center, rotation, p, &z);
-            (q.x / radii.0).hypot(q.z / radii.1) < 1.0 && y_range.0 < q.y && q.y < y_range.1
+            (q.x / radii.x).hypot(q.z / radii.y) < 1.0 && y_range.0 < q.y && q.y < y_range.1
         }
         Primitive::Cuboid(Cuboid {
             center,
@@ -154,8 +154,8 @@ fn exit(part: &Primitive, p: &Point3<f64>, d: &Vector3<f64>) -> f64 {
         }) => {
             let (q, e) = local(center, rotation, p, d);
             let side = quadric_exit(
-                &[q.x / radii.0, q.z / radii.1],
-                &[e.x / radii.0, e.z / radii.1],
+                &[q.x / radii.x, q.z / radii.y],
+                &[e.x / radii.x, e.z / radii.y],
             );
             side.min(slab_exit(q.y, e.y, y_range.0, y_range.1))
         }
@@ -194,7 +194,12 @@ mod tests {
     #[test]
     fn box_cut_by_a_cylinder_and_disjoint_parts() {
         let b = Cuboid::new(Point3::origin(), Vector3::new(1.0, 1.0, 1.0)).unwrap();
-        let c = Cylinder::new(Point3::origin(), (0.5, 0.5), (-2.0, 2.0)).unwrap();
+        let c = Cylinder::new(
+            Point3::origin(),
+            nalgebra::Vector2::new(0.5, 0.5),
+            (-2.0, 2.0),
+        )
+        .unwrap();
         let m = solid_mesh(&[Primitive::Cuboid(b.clone()), Primitive::Cylinder(c)], 12).unwrap();
         let (lo, hi) = m.bounds();
         assert!((hi.y - 1.0).abs() < 1e-12 && (lo.y + 1.0).abs() < 1e-12);
