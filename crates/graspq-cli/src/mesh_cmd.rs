@@ -9,9 +9,11 @@
 //!
 //! `graspq mesh search` is the core's multi-start search ([`gs::optimize_on_mesh`]) with every
 //! start sampled: the same starts as Python's `optimize_grasp(mesh, kinds, None, starts=…,
-//! seed=…)`.
-use crate::error::{Context, Result, read_json};
+//! seed=…)`. `--svg PATH` draws the best grasp in three views and `--ply PATH` writes it as a
+//! 3-D scene ([`graspq_core::draw`]).
+use crate::error::{Context, Result, read_json, write_text};
 use crate::out::Progress;
+use graspq_core::draw;
 use graspq_core::grasp_search as gs;
 use graspq_core::mesh::Mesh;
 use graspq_core::schema::ScoreDoc;
@@ -85,6 +87,14 @@ enum MeshCommand {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+        /// Draw the best grasp: the mesh's outline with the contacts, their normals and friction
+        /// cones in front, top and side views, as an SVG file.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Write the best grasp as a PLY scene (the mesh, a marker and a cone per contact) that
+        /// any 3-D viewer opens.
+        #[arg(long)]
+        ply: Option<PathBuf>,
     },
 }
 
@@ -217,6 +227,8 @@ pub fn run(args: Args) -> Result<()> {
             max_iter,
             seed,
             json,
+            svg,
+            ply,
         } => {
             let mesh = Mesh::load(&file)?;
             let kind: ContactKind = contact.parse().flags()?;
@@ -243,6 +255,27 @@ pub fn run(args: Args) -> Result<()> {
                 gs::Measure::Stiffness => "-Q",
                 gs::Measure::Distance(_) => "d",
             };
+            if svg.is_some() || ply.is_some() {
+                let label = file.display().to_string();
+                let bodies = [draw::Body {
+                    mesh: &mesh,
+                    label: &label,
+                }];
+                let drawn = draw::DrawContact::from_frames(&result.frames, &models)?;
+                if let Some(path) = &svg {
+                    let opts = draw::ViewOptions {
+                        title: format!("{} {kind} contacts on {label}", models.len()),
+                        subtitle: format!(
+                            "best {name} = {value:.6} over {starts} starts ({measure})"
+                        ),
+                        ..Default::default()
+                    };
+                    write_text(path, &draw::views_svg(&bodies, &drawn, &opts)?)?;
+                }
+                if let Some(path) = &ply {
+                    write_text(path, &draw::ply(&bodies, &drawn, &Default::default())?)?;
+                }
+            }
             if json {
                 let pts: Vec<Value> = result
                     .frames

@@ -1,9 +1,9 @@
 //! The demo's pictures end to end: `graspq demo` writes ZQ Fig. 4 as heat maps whose cells hold
 //! the CSV's values in colours monotone in them, with every minimum marked at the grid's argmin;
 //! and the hammer grasp found in three views and as a PLY scene whose markers sit on the
-//! contacts the views draw.
+//! contacts the views draw; and `graspq mesh search --svg --ply` draws the grasp it prints.
 mod common;
-use common::{graspq, ok, scratch};
+use common::{example, graspq, json, ok, scratch};
 use roxmltree::{Document, Node};
 use std::collections::HashMap;
 
@@ -200,5 +200,54 @@ fn demo_zq_hammer_draws_the_grasp_found_in_views_and_as_ply() {
             );
         }
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn mesh_search_draws_the_grasp_it_prints() {
+    let dir = scratch("pictures-search");
+    let (svg, ply) = (dir.join("best.svg"), dir.join("best.ply"));
+    let v = json(
+        graspq()
+            .args(["mesh", "search"])
+            .arg(example("objects/cuboid.obj"))
+            .args(["--contacts", "3", "--mu", "0.4", "--starts", "2"])
+            .args(["--max-iter", "6", "--seed", "3", "--json", "--svg"])
+            .arg(&svg)
+            .arg("--ply")
+            .arg(&ply),
+    );
+    let contacts = v["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len(), 3);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let doc = Document::parse(&text).expect("the SVG is XML");
+    let dots = with_class(&doc, "contact");
+    assert_eq!(dots.len(), 3 * 3, "three contacts in each of three views");
+    assert_eq!(
+        with_class(&doc, "silhouette").len(),
+        3,
+        "one body, three views"
+    );
+    // every view draws each contact where the search put it
+    for dot in &dots {
+        let i = attr(dot, "data-index") as usize;
+        for (k, axis) in ["data-x", "data-y", "data-z"].iter().enumerate() {
+            let want = contacts[i]["point"][k].as_f64().unwrap();
+            assert!((attr(dot, axis) - want).abs() < 1e-3, "C{} {axis}", i + 1);
+        }
+    }
+    // the value printed is the subtitle's
+    let value = v["value"].as_f64().unwrap();
+    assert!(
+        text.contains(&format!("best d = {value:.6}")),
+        "{text:.2000}"
+    );
+    let scene = std::fs::read_to_string(&ply).unwrap();
+    assert!(scene.starts_with("ply\nformat ascii 1.0\n"));
+    let markers = scene
+        .lines()
+        .filter(|l| l.starts_with("comment contact "))
+        .count();
+    assert_eq!(markers, 3);
     std::fs::remove_dir_all(&dir).ok();
 }
