@@ -95,6 +95,40 @@ impl PyTrial {
 #[pyclass(frozen, name = "SearchResult", module = "graspq")]
 pub struct PySearchResult {
     inner: gs::SearchResult,
+    /// The contacts' models, for the pictures (their `μ` sets the cones).
+    models: Vec<w::ContactModel>,
+    /// What was searched on: a `Mesh` or the list of primitives (drawn by `svg` and `ply`).
+    object: Py<PyAny>,
+}
+
+/// The bodies a picture of `result` draws: `bodies` if given, else the mesh searched on, else
+/// each primitive as a mesh (`Surface::to_mesh`, 32 segments).
+fn scene_meshes(
+    result: &PySearchResult,
+    py_: Python<'_>,
+    bodies: Option<Vec<PyRef<'_, PyMesh>>>,
+) -> PyResult<Vec<(graspq_core::mesh::Mesh, String)>> {
+    use graspq_core::mesh::Surface;
+    if let Some(b) = bodies {
+        return Ok((b.iter().enumerate())
+            .map(|(i, m)| (m.inner.clone(), format!("body {}", i + 1)))
+            .collect());
+    }
+    let object = result.object.bind(py_);
+    if let Ok(mesh) = object.cast::<PyMesh>() {
+        return Ok(vec![(mesh.get().inner.clone(), "object".into())]);
+    }
+    (primitives(object)?.iter().enumerate())
+        .map(|(i, p)| Ok((py(p.to_mesh(32))?, format!("primitive {}", i + 1))))
+        .collect()
+}
+
+/// Writes `text` to `path` when one is given (errors: `OSError` naming the path).
+fn save(path: Option<std::path::PathBuf>, text: &str) -> PyResult<()> {
+    if let Some(p) = path {
+        py(std::fs::write(&p, text).map_err(|e| GraspqError::io(&p, "write", &e)))?;
+    }
+    Ok(())
 }
 
 /// The field names of `SearchResult` (the keys of the dict `optimize_grasp` returned before).
@@ -139,6 +173,64 @@ impl PySearchResult {
     /// release).
     fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
         deprecated_item(slf.as_any(), "SearchResult", key, RESULT_KEYS)
+    }
+    /// The best grasp in front, top and side views as an SVG document: each body's outline,
+    /// the contacts, their inward normals and friction cones (half-angle `atan μ`, ZQ eq. 2);
+    /// contacts hidden behind a body are dashed. Returns the SVG text and writes it to `path`
+    /// if given. `bodies` (a list of `Mesh`) replaces what is drawn: by default the mesh
+    /// searched on, or each primitive as a mesh.
+    #[pyo3(signature = (path=None, *, bodies=None, title=None))]
+    fn svg(
+        &self,
+        py_: Python<'_>,
+        path: Option<std::path::PathBuf>,
+        bodies: Option<Vec<PyRef<'_, PyMesh>>>,
+        title: Option<String>,
+    ) -> PyResult<String> {
+        use graspq_core::draw;
+        let meshes = scene_meshes(self, py_, bodies)?;
+        let scene: Vec<draw::Body> = (meshes.iter())
+            .map(|(mesh, label)| draw::Body { mesh, label })
+            .collect();
+        let contacts = py(draw::DrawContact::from_frames(
+            &self.inner.frames,
+            &self.models,
+        ))?;
+        let opts = draw::ViewOptions {
+            title: title.unwrap_or_else(|| format!("{} contacts", self.models.len())),
+            subtitle: format!(
+                "best value {:.6} over {} starts",
+                self.value(),
+                self.inner.history.len()
+            ),
+            ..Default::default()
+        };
+        let text = py(draw::views_svg(&scene, &contacts, &opts))?;
+        save(path, &text)?;
+        Ok(text)
+    }
+    /// The best grasp as an ASCII PLY scene that any 3-D viewer opens: the bodies (as in
+    /// `svg`), a marker and a friction cone per contact, with vertex colours. Returns the text
+    /// and writes it to `path` if given.
+    #[pyo3(signature = (path=None, *, bodies=None))]
+    fn ply(
+        &self,
+        py_: Python<'_>,
+        path: Option<std::path::PathBuf>,
+        bodies: Option<Vec<PyRef<'_, PyMesh>>>,
+    ) -> PyResult<String> {
+        use graspq_core::draw;
+        let meshes = scene_meshes(self, py_, bodies)?;
+        let scene: Vec<draw::Body> = (meshes.iter())
+            .map(|(mesh, label)| draw::Body { mesh, label })
+            .collect();
+        let contacts = py(draw::DrawContact::from_frames(
+            &self.inner.frames,
+            &self.models,
+        ))?;
+        let text = py(draw::ply(&scene, &contacts, &Default::default()))?;
+        save(path, &text)?;
+        Ok(text)
     }
     fn __repr__(&self) -> String {
         format!(
@@ -276,7 +368,11 @@ fn optimize_grasp(
             gs::optimize_parametric(&contacts, x0.as_deref(), &opts)
         })?)?
     };
-    Ok(PySearchResult { inner })
+    Ok(PySearchResult {
+        inner,
+        models,
+        object: object.clone().unbind(),
+    })
 }
 
 /// Adds the search function and its result classes to the module.

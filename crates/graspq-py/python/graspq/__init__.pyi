@@ -509,6 +509,24 @@ class SearchResult:
     def best(self) -> int: ...
     @property
     def history(self) -> list[Trial]: ...
+    def svg(
+        self,
+        path: Optional[Union[str, os.PathLike[str]]] = None,
+        *,
+        bodies: Optional[list[Mesh]] = None,
+        title: Optional[str] = None,
+    ) -> str:
+        """The best grasp in front, top and side views (SVG): outlines, contacts, normals and
+        friction cones (ZQ eq. 2). Written to ``path`` if given."""
+        ...
+    def ply(
+        self,
+        path: Optional[Union[str, os.PathLike[str]]] = None,
+        *,
+        bodies: Optional[list[Mesh]] = None,
+    ) -> str:
+        """The best grasp as an ASCII PLY scene with a marker and a cone per contact."""
+        ...
     @deprecated("use the attribute of the same name; removed in the next release")
     def __getitem__(self, key: str, /) -> object: ...
 
