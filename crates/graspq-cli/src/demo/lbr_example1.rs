@@ -4,7 +4,7 @@
 //! Exact geometry: pentagon of edge `a = 1`, `k_n = k_t = k = 1`; `A` is opposite the edge `CD`,
 //! `x ∥ CD`, the origin at the centre; one finger at the midpoint of `CD`, two on `AB`, `AE` at
 //! distance `λa` from `A`. The object's vertices are the five vertices.
-use crate::error::Result;
+use crate::error::{Result, write_text};
 use crate::svg::{Annotation, LinePlot, Marker, Series};
 use graspq_core::stiffness::{
     LBR_EXAMPLE1_PAPER_Q, LBR_EXAMPLE1_PAPER_Q_ACD, PlanarQuality, PlanarStiffness,
@@ -108,7 +108,7 @@ pub fn run(out: &Path) -> Result<()> {
         y_from_zero: true,
     };
     let path = out.join("lbr_example1_q_lambda.svg");
-    plot.write(&path)?;
+    write_text(&path, &plot.to_svg())?;
     outln!("wrote {}", path.display());
     Ok(())
 }

@@ -24,7 +24,10 @@ fn row(example: &str, what: &str, paper: &str, computed: String, ok: bool) -> Re
 }
 
 fn picture(out: &Path, name: &str, f: &Fixture, title: &str) -> Result<()> {
-    write_text(&out.join(name), &fx::fixture_svg(f, title))
+    let path = out.join(name);
+    write_text(&path, &fx::fixture_svg(f, title))?;
+    outln!("  {:<10} wrote {}", "", path.display());
+    Ok(())
 }
 
 fn combo<'a>(f: &'a Fixture, edges: &[usize]) -> Option<&'a fx::FixtureGrasp> {
