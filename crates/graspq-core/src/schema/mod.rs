@@ -51,6 +51,40 @@
 //! * [`FixtureDoc`] (`graspq fixture`): `{"vertices": [[x, y], ...], "fingers": 3, "k": 1.0 |
 //!   [k per edge], "f_total": 1.0, "finger_radius": 0.0}` — only `vertices` is required (a
 //!   simple polygon, either orientation).
+//!
+//! # Examples
+//!
+//! A [`GraspDoc`] as `graspq eval` reads it (the CLI parses the JSON with serde; here it is
+//! built directly): the document's `mu` applies to every contact that gives none, a contact may
+//! override it, and `grasp()` turns the document into a validated grasp:
+//!
+//! ```
+//! use graspq_core::schema::{AnyGrasp, ContactIn, GraspDoc};
+//! use graspq_core::wrench::{ContactModel, Criterion};
+//!
+//! let contact = |p: [f64; 3], n: [f64; 3]| ContactIn {
+//!     point: p.to_vec(),
+//!     normal: n.to_vec(),
+//!     ..Default::default()
+//! };
+//! let mut contacts = vec![
+//!     contact([40.0, 15.0, 0.0], [0.0, -1.0, 0.0]),
+//!     contact([40.0, -15.0, 0.0], [0.0, 1.0, 0.0]),
+//!     contact([-40.0, 0.0, 15.0], [0.0, 0.0, -1.0]),
+//!     contact([-40.0, 0.0, -15.0], [0.0, 0.0, 1.0]),
+//! ];
+//! contacts[3].mu = Some(0.2); // the contact's own field wins over the document's
+//! let doc = GraspDoc { contacts, mu: Some(0.2), ..Default::default() };
+//! let AnyGrasp::Spatial(grasp) = doc.grasp()? else { panic!("3-D points: a spatial grasp") };
+//! assert!(grasp.contacts().iter().all(|c| c.model == ContactModel::Pcwf { mu: 0.2 }));
+//! assert_eq!(format!("{:.4}", grasp.distance(Criterion::W1).d), "-2.8854"); // ZQ Example 1
+//!
+//! // Without any `mu` the document is an error that names the contact.
+//! let bare = GraspDoc { contacts: vec![contact([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0])], ..Default::default() };
+//! let e = bare.grasp().unwrap_err().to_string();
+//! assert!(e.contains("contacts[0]") && e.contains("mu is missing"), "{e}");
+//! # Ok::<(), graspq_core::GraspqError>(())
+//! ```
 pub mod contact;
 pub mod fixture;
 pub mod grasp;

@@ -10,6 +10,25 @@
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
 //! * [`names`] — the names of contact kinds, criteria and cones (`FromStr`/`Display`).
 //! * [`zq_cuboid`] — ZQ Example 1's cuboid grasp.
+//!
+//! # Examples
+//!
+//! ZQ Example 1's optimal grasp of the 80 × 30 × 30 mm cuboid (section 5): two antipodal couples
+//! of PCwF contacts (`μ = 0.2`) at the ends of the long facets, `s1 = s2 = 40` mm. The paper's
+//! Fig. 4 minimum is reproduced with a full certificate (`tol = 1e-10`):
+//!
+//! ```
+//! use graspq_core::wrench::{Criterion, CuboidTangents, DistanceOptions, zq_cuboid_grasp};
+//!
+//! let grasp = zq_cuboid_grasp(40.0, 40.0, CuboidTangents::Axis)?;
+//! let exact = DistanceOptions { tol: 1e-10, ..Default::default() };
+//! let w1 = grasp.distance_with(Criterion::W1, &exact); // d(0, W_c^1), ZQ eq. 36
+//! let wm = grasp.distance_with(Criterion::WM, &exact); // d(0, W_c^M), ZQ eq. 37
+//! assert_eq!(format!("{:.4} {:.4}", w1.d, wm.d), "-2.8854 -11.4535");
+//! assert!(w1.force_closure && w1.certified && w1.d <= w1.bound);
+//! assert!(wm.d < w1.d); // W_c^1 ⊂ W_c^M
+//! # Ok::<(), graspq_core::GraspqError>(())
+//! ```
 pub(crate) mod active_set;
 pub mod aggregate;
 pub mod batch;
