@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every test of graspq from a fresh clone: Rust (fmt, clippy, unit, integration, doc, CLI)
-# and Python (builds the wheel, installs it into a fresh virtualenv, pytest, stub check).
+# Runs every test of graspq from a fresh clone: Rust (fmt, clippy, unit, integration, doc, CLI,
+# the examples) and Python (builds the wheel, installs it into a fresh virtualenv, pytest with the
+# docs' snippets and examples/*.py, stub check).
 # Needs only the machine's Rust toolchain and python3; installs everything else itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,13 +21,20 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo test (Rust: core, facade integration tests, doctests, CLI end to end)"
 cargo test --workspace --locked --exclude graspq-py
 cargo test -p graspq-py --lib --locked
+echo "== cargo run --example (each of examples/*.rs asserts the papers' values)"
+for example in examples/*.rs; do
+    name="$(basename "$example" .rs)"
+    echo "-- $name"
+    cargo run --locked --quiet --example "$name"
+done
 
 echo "== Python: fresh virtualenv, wheel, pytest, stubtest"
 VENV=target/test-venv
 rm -rf "$VENV"
 python3 -m venv "$VENV"
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
-"$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10"
+# trimesh is a test dependency only (examples/trimesh_grasp.py), never one of the wheel's
+"$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10" "trimesh>=4"
 rm -rf target/wheels
 "$VENV/bin/maturin" build --release --locked -m crates/graspq-py/Cargo.toml --out target/wheels -i "$VENV/bin/python"
 "$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps target/wheels/graspq-*.whl
