@@ -74,7 +74,7 @@ fn change() -> impl Strategy<Value = Change> {
 }
 
 fn audit() -> DistanceOptions {
-    DistanceOptions::default()
+    DistanceOptions::audit()
 }
 
 /// Every promise of the module docs for one grasp and its copy under `ch`, both criteria;

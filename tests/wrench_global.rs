@@ -131,7 +131,7 @@ fn spatial_random_grasps_beat_dense_sampling() {
     for case in 0..14 {
         let g = random_spatial(case, &mut rng);
         for crit in [Criterion::W1, Criterion::WM] {
-            let d = g.distance(crit);
+            let d = g.distance_with(crit, &DistanceOptions::audit());
             fc += d.force_closure as usize;
             check(
                 &format!("case {case} {crit:?}"),
@@ -147,23 +147,29 @@ fn spatial_random_grasps_beat_dense_sampling() {
     );
 }
 
-/// A loose certificate (`tol = 1e-3`) stops the global search early; the Newton polish of the
-/// KKT system then returns the same value as the tight default in (nearly) every grasp, and the
-/// two certified intervals always overlap.
+/// A loose certificate (the default `tol = 1e-4`, and `1e-3`) stops the global search early;
+/// the Newton polish of the KKT system then returns the same value as the audit mode
+/// (`tol = 1e-10`) in (nearly) every grasp, and the two certified intervals always overlap.
 #[test]
 fn loose_tolerance_keeps_the_value() {
+    for tol in [DistanceOptions::default().tol, 1e-3] {
+        loose_tolerance_keeps_the_value_at(tol);
+    }
+}
+
+fn loose_tolerance_keeps_the_value_at(tol: f64) {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(99);
     let loose = DistanceOptions {
-        tol: 1e-3,
+        tol,
         ..Default::default()
     };
     let (mut fc, mut same) = (0, 0);
     for case in 0..120 {
         let g = random_spatial(case, &mut rng);
         for crit in [Criterion::W1, Criterion::WM] {
-            let tight = g.distance(crit);
+            let tight = g.distance_with(crit, &DistanceOptions::audit());
             let fast = g.distance_with(crit, &loose);
-            let name = format!("case {case} {crit:?}");
+            let name = format!("tol {tol:e} case {case} {crit:?}");
             let eps = 1e-12 * (1.0 + tight.d.abs());
             assert_eq!(tight.force_closure, fast.force_closure, "{name}");
             assert!(
@@ -183,7 +189,7 @@ fn loose_tolerance_keeps_the_value() {
             }
             fc += 1;
             assert!(fast.certified, "{name}");
-            assert!(fast.gap() <= 1e-3 * fast.d.abs() + eps, "{name}");
+            assert!(fast.gap() <= tol * fast.d.abs() + eps, "{name}");
             if (fast.d - tight.d).abs() <= 1e-9 * tight.d.abs() {
                 same += 1;
             }
@@ -192,7 +198,7 @@ fn loose_tolerance_keeps_the_value() {
     assert!(fc >= 40, "only {fc} force-closure cases");
     assert!(
         same * 100 >= fc * 95,
-        "loose tolerance changed the value in {} of {fc} force-closure cases",
+        "tol {tol:e} changed the value in {} of {fc} force-closure cases",
         fc - same
     );
 }
@@ -211,7 +217,7 @@ fn planar_random_grasps_beat_dense_sampling() {
             .collect();
         let g = PlanarGrasp::new(cs, TorqueFrame::Invariant).unwrap();
         for crit in [Criterion::W1, Criterion::WM] {
-            let d = g.distance(crit);
+            let d = g.distance_with(crit, &DistanceOptions::audit());
             assert!(d.certified, "planar case {case}");
             check(
                 &format!("planar {case} {crit:?}"),

@@ -19,7 +19,7 @@ fn grid_minima_ordering_and_linearisation_differences() {
         cone: Cone::Linearised { edges: 4 },
         ..Default::default()
     };
-    let ex = DistanceOptions::default();
+    let ex = DistanceOptions::audit();
     // depends on s1 + s2 only
     for (a, b) in [((10.0, 30.0), (40.0, 0.0)), ((26.0, 4.0), (0.0, 30.0))] {
         let (ga, gb) = (grasp(a.0, a.1), grasp(b.0, b.1));

@@ -208,18 +208,20 @@ def zq_example1() -> gq.Grasp:
 )
 def test_loose_tol_same_value_wider_certificate(make, crit):
     g = make()
-    tight, loose = g.distance(crit), g.distance(crit, tol=1e-3)
-    assert tight.force_closure and loose.force_closure
-    # the certificate of width tol, and both intervals hold the true distance
-    assert loose.certified
-    assert loose.d <= loose.bound and loose.bound - loose.d <= 1e-3 * abs(loose.d)
-    assert loose.gap == pytest.approx(loose.bound - loose.d)
-    assert tight.d <= loose.bound and loose.d <= tight.bound
+    audit, default, loose = g.distance(crit, tol=1e-10), g.distance(crit), g.distance(crit, tol=1e-3)
+    assert audit.force_closure and default.force_closure and loose.force_closure
+    # the certificate of width tol (the default's is 1e-4), and every interval holds the truth
+    for r, width in ((audit, 1e-10), (default, 1e-4), (loose, 1e-3)):
+        assert r.certified
+        assert r.d <= r.bound and r.bound - r.d <= width * abs(r.d)
+        assert r.gap == pytest.approx(r.bound - r.d)
+        assert audit.d <= r.bound and r.d <= audit.bound
     # None is the core default; positional order (criterion, cone_edges, tol) is kept
-    assert g.distance(crit, None, None).d == tight.d
+    assert g.distance(crit, None, None).d == default.d
     assert g.distance(crit, None, 1e-3).d == loose.d
     # the value itself does not depend on tol
-    assert loose.d == pytest.approx(tight.d, rel=1e-9, abs=0)
+    assert loose.d == pytest.approx(audit.d, rel=1e-9, abs=0)
+    assert default.d == pytest.approx(audit.d, rel=1e-9, abs=0)
 
 
 def test_tol_in_batch_equals_per_grasp_calls():

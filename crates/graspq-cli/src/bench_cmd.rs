@@ -8,8 +8,9 @@
 //! N-thread one, so drift on a shared machine hits both alike; the table reports the medians of
 //! the rounds' throughputs and the speedup as their ratio.
 //!
-//! `--tol` is the certificate width of every distance (default: the core's 1e-10); the header
-//! line states it, since a loose tol (the value is polished regardless) changes the timings.
+//! `--tol` is the certificate width of every distance (default: the core's 1e-4; 1e-10 is the audit
+//! mode); the header line states it, since a loose tol (the value is polished regardless) changes
+//! the timings.
 use crate::error::{Context, Result};
 use graspq_core::wrench as w;
 use indicatif::{ProgressBar, ProgressStyle};

@@ -197,22 +197,27 @@ fn eval_cuboid(tol: Option<&str>) -> serde_json::Value {
 
 #[test]
 fn eval_tol_loosens_the_certificate_not_the_value() {
-    let (tight, loose) = (eval_cuboid(None), eval_cuboid(Some("1e-3")));
-    assert_eq!(tight["tol"].as_f64(), Some(1e-10));
-    assert_eq!(loose["tol"].as_f64(), Some(1e-3));
-    let (a, b) = (eval_rows(&tight), eval_rows(&loose));
+    let audit = eval_cuboid(Some("1e-10"));
+    assert_eq!(audit["tol"].as_f64(), Some(1e-10));
+    let a = eval_rows(&audit);
     assert_eq!(a.len(), 4);
-    assert_eq!(b.len(), 4);
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!((&x.0, &x.1), (&y.0, &y.1));
-        let (d, bound) = (y.2, y.3);
-        // the loose certificate has width tol, and both intervals hold the true distance
-        assert!(y.4 && d < 0.0 && d <= bound, "{y:?}");
-        assert!(bound - d <= 1e-3 * d.abs(), "{y:?}");
-        assert!(x.2 <= bound && d <= x.3, "{x:?} vs {y:?}");
-        // the exact-cone value is polished whatever tol; linearised rows are within tol
-        let rel = if x.1 == "exact" { 1e-9 } else { 1e-3 };
-        assert!((d - x.2).abs() <= rel * x.2.abs(), "{x:?} vs {y:?}");
+    // the default certificate is 1e-4 wide; --tol 1e-3 is looser still
+    for (arg, tol) in [(None, 1e-4), (Some("1e-3"), 1e-3)] {
+        let loose = eval_cuboid(arg);
+        assert_eq!(loose["tol"].as_f64(), Some(tol));
+        let b = eval_rows(&loose);
+        assert_eq!(b.len(), 4);
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!((&x.0, &x.1), (&y.0, &y.1));
+            let (d, bound) = (y.2, y.3);
+            // the loose certificate has width tol, and both intervals hold the true distance
+            assert!(y.4 && d < 0.0 && d <= bound, "{y:?}");
+            assert!(bound - d <= tol * d.abs(), "{y:?}");
+            assert!(x.2 <= bound && d <= x.3, "{x:?} vs {y:?}");
+            // the exact-cone value is polished whatever tol; linearised rows are within tol
+            let rel = if x.1 == "exact" { 1e-9 } else { tol };
+            assert!((d - x.2).abs() <= rel * x.2.abs(), "{x:?} vs {y:?}");
+        }
     }
     // the table states the tol too
     let s = ok(graspq()
@@ -267,7 +272,7 @@ fn bench_reports_the_tol_used() {
     assert_eq!(rows, 4, "{s}");
     // and the default is the core's
     let s = ok(graspq().args(["bench", "--count", "2", "--contacts", "4", "--repeats", "1"]));
-    assert!(s.contains("tol 1e-10"), "{s}");
+    assert!(s.contains("tol 1e-4"), "{s}");
 }
 
 #[test]

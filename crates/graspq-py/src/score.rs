@@ -200,7 +200,8 @@ impl PyScoreBatch {
 /// and LBR's `Q` (Definition 2) for linear springs `kn`, `kt` (`kt` only at frictional
 /// contacts) with `ρ_max` over the object's hull (eqs. 8–9). `contact` names the model of every
 /// contact (`"fpc"`, `"pcwf"`, `"sfcl"`, `"sfce"`, ZQ eqs. 1–4) with coefficients `mu`, `mu_s`.
-/// `tol` (in (0, 1); None = 1e-10) is the distances' certificate width, as in
+/// `tol` (in (0, 1); None = the default 1e-4; 1e-10 is the audit mode) is the distances'
+/// certificate width, as in
 /// `Grasp.distance`: the values are polished afterwards, so a loose `tol` mainly saves time.
 #[pyfunction]
 #[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None))]

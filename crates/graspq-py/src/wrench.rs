@@ -327,10 +327,10 @@ impl PyGrasp {
     /// `max` over unit `u` of the objective of eq. 38 or 39–40 (negative: force closure), with
     /// exact cones unless `cone_edges` is given (N-sided pyramids, eq. 48).
     ///
-    /// `tol` (in (0, 1); None = 1e-10) is the relative width of the certificate at which the
-    /// global search stops: `bound - d <= tol * |d|` when `certified`. With exact cones the
-    /// value `d` is polished by Newton's method afterwards whatever `tol`, so a loose `tol`
-    /// (e.g. 1e-3) is faster and returns the same `d` in nearly all grasps; only the
+    /// `tol` (in (0, 1); None = the default 1e-4; 1e-10 is the audit mode) is the relative width of
+    /// the certificate at which the global search stops: `bound - d <= tol * |d|` when `certified`.
+    /// With exact cones the value `d` is polished by Newton's method afterwards whatever `tol`, so
+    /// a loose `tol` (e.g. 1e-3) is faster and returns the same `d` in nearly all grasps; only the
     /// certificate is wider.
     #[pyo3(signature = (criterion="w1", cone_edges=None, tol=None))]
     fn distance(
@@ -445,8 +445,9 @@ fn batch3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<(usize, usize, usize, 
 /// `(B, m, 2)`), all of the model `contact` (ZQ eqs. 1–4); `(B,)` values, and with
 /// `return_u=True` also the worst directions `u*` `(B, 6)` or `(B, 3)`. The GIL is released and
 /// the work runs on rayon (`threads` = size of a local pool, at most 256; None = all cores),
-/// and Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = 1e-10).
-/// Errors name entries as passed: `mu[g]` or `mu[g, i]`, `normals[g, i]`, `grasp g: ...`.
+/// and Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = the default
+/// 1e-4; 1e-10 is the audit mode). Errors name entries as passed: `mu[g]` or `mu[g, i]`,
+/// `normals[g, i]`, `grasp g: ...`.
 #[pyfunction]
 #[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None))]
 #[allow(clippy::too_many_arguments)]

@@ -183,7 +183,7 @@ pub(crate) fn best_trial(
     let v = history[lowest].value;
     let width = 2.0 * opts.distance.tol * v.abs();
     let audit = DistanceOptions {
-        tol: DistanceOptions::default().tol,
+        tol: crate::wrench::AUDIT_TOL,
         ..opts.distance
     };
     let near: Vec<usize> = (0..history.len())

@@ -43,25 +43,43 @@ pub struct DistanceOptions {
     /// method on the KKT system of the touched face ([`super::active_set`]), so a loose `tol`
     /// still returns the local optimum of the certified region to machine precision; the
     /// certificate only says that no other optimum is better by more than `tol`. Grasps that
-    /// are not force closure are always solved to the default width (a cheap convex problem);
-    /// linearised cones get no polish, their `d` is within `tol`.
+    /// are not force closure are always solved to the audit width ([`AUDIT_TOL`]) (a cheap convex
+    /// problem); linearised cones get no polish, their `d` is within `tol`.
     pub tol: f64,
     /// Iteration limit of each phase (support points added). The default, 1000, lets nearly
     /// every grasp certify: at 300 a quarter of 16-contact `W_c^M` grasps stopped at the limit.
     pub max_iter: usize,
 }
 
+/// The default certificate width: the true value lies in `[d, bound]` with
+/// `bound − d ≤ 1e−4·|d|`. Exact-cone values are Newton-polished whatever the width, so `d`
+/// itself is nearly always the audit value (`docs/wrench.md` reports how often it differs).
+pub const DEFAULT_TOL: f64 = 1e-4;
+
+/// The audit certificate width, [`DistanceOptions::audit`]: the tests that reproduce the
+/// papers and the oracle values run at it.
+pub const AUDIT_TOL: f64 = 1e-10;
+
 impl Default for DistanceOptions {
+    /// Exact cones, `tol =` [`DEFAULT_TOL`] (`1e−4`), 1000 iterations per phase.
     fn default() -> Self {
         DistanceOptions {
             cone: Cone::Exact,
-            tol: 1e-10,
+            tol: DEFAULT_TOL,
             max_iter: 1000,
         }
     }
 }
 
 impl DistanceOptions {
+    /// The audit mode: the default options with `tol =` [`AUDIT_TOL`] (`1e−10`).
+    pub fn audit() -> Self {
+        DistanceOptions {
+            tol: AUDIT_TOL,
+            ..Self::default()
+        }
+    }
+
     /// Checks options that come from a user: `0 < tol < 1`, `max_iter ≥ 1`, and at least three
     /// edges for linearised cones.
     pub fn validate(&self) -> Result<()> {
@@ -344,9 +362,9 @@ fn unit_distance<const D: usize>(
         criterion: Criterion::W1,
         cone: opts.cone,
     };
-    // The convex (separated) case is cheap, so it is always solved to the default width: the
+    // The convex (separated) case is cheap, so it is always solved to the audit width: the
     // value does not depend on a loose `tol` there either.
-    let gjk_tol = opts.tol.min(DistanceOptions::default().tol);
+    let gjk_tol = opts.tol.min(AUDIT_TOL);
     let (corral, iterations) = match nearest_point(&set1, gjk_tol, opts.max_iter) {
         Nearest::Separated {
             u,

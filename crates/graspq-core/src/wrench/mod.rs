@@ -36,7 +36,7 @@ pub use batch::BatchContact;
 pub use batch::{BatchSpec, check_threads, distance_batch, distance_batch_with};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
-pub use distance::{Distance, DistanceOptions};
+pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use names::ContactKind;
