@@ -8,6 +8,8 @@
 //! N-thread one, so drift on a shared machine hits both alike; the table reports the medians of
 //! the rounds' throughputs and the speedup as their ratio.
 //!
+//! `--symmetric` times the grasps of a symmetric set one by one instead ([`crate::bench_symmetric`]).
+//!
 //! `--tol` is the certificate width of every distance (default: the core's 1e-4; 1e-10 is the audit
 //! mode); the header line states it, since a loose tol (the value is polished regardless) changes
 //! the timings.
@@ -42,6 +44,10 @@ pub struct Args {
     /// (`bound − d ≤ tol·|d|`), in (0, 1).
     #[arg(long, default_value_t = w::DistanceOptions::default().tol)]
     pub tol: f64,
+    /// Time each grasp of the symmetric set instead (ZQ Example 1's cuboid, regular contacts
+    /// on a sphere and a cylinder, antipodal pairs on a box); `--repeats` runs per grasp.
+    #[arg(long)]
+    pub symmetric: bool,
 }
 
 /// Median of `v` (mean of the two middle values for an even length); `None` if empty.
@@ -127,6 +133,9 @@ pub fn run(args: Args) -> Result<()> {
         ..Default::default()
     };
     base.validate().flag("--tol")?;
+    if args.symmetric {
+        return crate::bench_symmetric::run(&base, args.repeats);
+    }
     let threads = match args.threads {
         Some(t) => {
             w::check_threads(t).flags()?;

@@ -11,6 +11,7 @@ use std::process::ExitCode;
 #[macro_use]
 mod out;
 mod bench_cmd;
+mod bench_symmetric;
 mod demo;
 mod error;
 mod eval_cmd;

@@ -275,6 +275,39 @@ fn bench_reports_the_tol_used() {
     assert!(s.contains("tol 1e-4"), "{s}");
 }
 
+/// `bench --symmetric` times the symmetric set grasp by grasp: every grasp of it is force
+/// closure and certified at the default width, and the values with a closed form come out.
+#[test]
+fn bench_symmetric_times_every_grasp_of_the_set() {
+    let s = ok(graspq().args(["bench", "--symmetric", "--repeats", "1"]));
+    assert!(s.lines().next().unwrap().ends_with("tol 1e-4"), "{s}");
+    let rows: Vec<Vec<&str>> = s
+        .lines()
+        .skip(2)
+        .filter(|l| l.contains(" w1 ") || l.contains(" wm "))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    assert_eq!(rows.len(), 28, "14 grasps x 2 criteria:\n{s}");
+    for r in &rows {
+        let n = r.len();
+        assert_eq!((r[n - 5], r[n - 3]), ("yes", "true"), "{r:?}");
+    }
+    let d = |grasp: &str, crit: &str| -> f64 {
+        let row = rows
+            .iter()
+            .find(|r| r.join(" ").starts_with(&format!("{grasp} {crit}")))
+            .unwrap_or_else(|| panic!("no row {grasp} {crit}:\n{s}"));
+        row[row.len() - 4].parse().unwrap()
+    };
+    // W_c^M's worst directions, in closed form. The octahedral grasp (unit sphere): the torque
+    // about an axis, from four friction forces mu = 0.5 at unit lever arm, 4 mu = 2 (a force
+    // along an axis reaches 1 + 4 mu = 3). ZQ's cuboid with both couples at x = 0: the torque
+    // about y, from the z couple's friction along x at 15 mm, 2 mu 15 = 15.
+    assert!((d("sphere octahedral", "wm") + 2.0).abs() < 1e-6, "{s}");
+    assert!((d("zq cuboid s1+s2=0", "wm") + 15.0).abs() < 1e-5, "{s}");
+    assert!(s.contains("w1: set median"), "{s}");
+}
+
 #[test]
 fn eval_reads_the_one_contact_schema() {
     let f = scratch("wrench-schema").join("grasp.json");

@@ -1,0 +1,173 @@
+//! `graspq bench --symmetric`: the time of each grasp of a symmetric set, the grasps people try
+//! first and the slow case of an exact method (their worst directions are ties, or whole
+//! curves): ZQ Example 1's cuboid at several `s1 + s2`, regular tetrahedral and octahedral
+//! contacts on a sphere, three contacts at 120° round a cylinder, and two antipodal pairs on a
+//! box, crossed at several offsets and on one pair of faces as a parallel jaw.
+//!
+//! The same grasps as `benches/compare_qhull.py`'s symmetric set (PCwF, `μ = 0.5`), here in the
+//! invariant form (ZQ eqs. 28–32); the Python script times them in the classic form beside
+//! qhull. Each grasp is timed alone on one thread, `--repeats` times, and the table reports the
+//! median, then the set's median and its slowest grasp over that median.
+use crate::error::Result;
+use graspq_core::wrench as w;
+use nalgebra::Vector3;
+use std::time::Instant;
+
+/// The friction coefficient of every contact of the set.
+const MU: f64 = 0.5;
+
+/// One grasp of the set: its name, contact points and inward normals.
+type Entry = (String, Vec<[f64; 3]>, Vec<[f64; 3]>);
+
+/// The symmetric set.
+pub fn symmetric_set() -> Vec<Entry> {
+    let mut out = Vec::new();
+    let (ny, nz) = ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0]);
+    let neg = |v: [f64; 3]| [-v[0], -v[1], -v[2]];
+    // ZQ Example 1's cuboid, 80 x 30 x 30 mm; couple 1 at x = s1 + s2, couple 2 at x = 0
+    for s in [0.0, 20.0, 40.0, 60.0, 80.0] {
+        out.push((
+            format!("zq cuboid s1+s2={s}"),
+            vec![
+                [s, 15.0, 0.0],
+                [s, -15.0, 0.0],
+                [0.0, 0.0, 15.0],
+                [0.0, 0.0, -15.0],
+            ],
+            vec![ny, neg(ny), nz, neg(nz)],
+        ));
+    }
+    let k = 1.0 / 3f64.sqrt();
+    let tetra = vec![[k, k, k], [k, -k, -k], [-k, k, -k], [-k, -k, k]];
+    out.push((
+        "sphere tetrahedral".into(),
+        tetra.clone(),
+        tetra.iter().map(|&p| neg(p)).collect(),
+    ));
+    let octa: Vec<[f64; 3]> = (0..6)
+        .map(|i| {
+            let mut v = [0.0; 3];
+            v[i % 3] = if i < 3 { 1.0 } else { -1.0 };
+            v
+        })
+        .collect();
+    out.push((
+        "sphere octahedral".into(),
+        octa.clone(),
+        octa.iter().map(|&p| neg(p)).collect(),
+    ));
+    let cyl: Vec<[f64; 3]> = (0..3)
+        .map(|i| {
+            let t = 2.0 * std::f64::consts::PI * i as f64 / 3.0;
+            [t.cos(), t.sin(), 0.0]
+        })
+        .collect();
+    out.push((
+        "cylinder 3 at 120deg".into(),
+        cyl.clone(),
+        cyl.iter().map(|&p| neg(p)).collect(),
+    ));
+    // a 2 x 1 x 1 box
+    for (a, b) in [(0.0, 0.0), (0.3, 0.0), (0.5, 0.5), (0.8, -0.2)] {
+        out.push((
+            format!("box crossed pairs {a},{b}"),
+            vec![
+                [a, 0.5, 0.0],
+                [a, -0.5, 0.0],
+                [-b, 0.0, 0.5],
+                [-b, 0.0, -0.5],
+            ],
+            vec![ny, neg(ny), nz, neg(nz)],
+        ));
+    }
+    for a in [0.2, 0.6] {
+        out.push((
+            format!("box parallel jaw +-{a}"),
+            vec![
+                [a, 0.5, 0.0],
+                [a, -0.5, 0.0],
+                [-a, 0.5, 0.0],
+                [-a, -0.5, 0.0],
+            ],
+            vec![ny, neg(ny), ny, neg(ny)],
+        ));
+    }
+    out
+}
+
+/// The grasp of one entry of [`symmetric_set`], in the invariant form.
+fn grasp(points: &[[f64; 3]], normals: &[[f64; 3]]) -> Result<w::SpatialGrasp> {
+    let contacts = points
+        .iter()
+        .zip(normals)
+        .map(|(p, n)| w::SpatialContact::pcwf(Vector3::from(*p), Vector3::from(*n), MU))
+        .collect::<graspq_core::Result<Vec<_>>>()?;
+    Ok(w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant)?)
+}
+
+/// Median of a non-empty slice.
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let k = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[k]
+    } else {
+        0.5 * (v[k - 1] + v[k])
+    }
+}
+
+/// Runs `graspq bench --symmetric` with the certificate width of `options`.
+pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
+    outln!(
+        "graspq bench --symmetric: {} symmetric PCwF grasps (mu = {MU}), invariant form, one \
+         thread, tol {:e}",
+        symmetric_set().len(),
+        options.tol
+    );
+    outln!(
+        "{:<26} {:>9} {:>3} {:>12} {:>9} {:>6} {:>10}",
+        "grasp",
+        "criterion",
+        "FC",
+        "d",
+        "certified",
+        "iters",
+        "median ms"
+    );
+    let mut w1_ms = Vec::new();
+    for (name, p, n) in symmetric_set() {
+        let g = grasp(&p, &n)?;
+        for (label, crit) in [("w1", w::Criterion::W1), ("wm", w::Criterion::WM)] {
+            let mut ms = Vec::with_capacity(repeats);
+            let mut last = None;
+            for _ in 0..repeats {
+                let t = Instant::now();
+                let r = g.distance_with(crit, options);
+                ms.push(t.elapsed().as_secs_f64() * 1e3);
+                last = Some(r);
+            }
+            let r = last.expect("repeats >= 1");
+            let med = median(&mut ms);
+            if crit == w::Criterion::W1 {
+                w1_ms.push(med);
+            }
+            outln!(
+                "{:<26} {:>9} {:>3} {:>12.6} {:>9} {:>6} {:>10.3}",
+                name,
+                label,
+                if r.force_closure { "yes" } else { "no" },
+                r.d,
+                r.certified,
+                r.iterations,
+                med
+            );
+        }
+    }
+    let slowest = w1_ms.iter().copied().fold(0.0, f64::max);
+    let med = median(&mut w1_ms);
+    outln!(
+        "w1: set median {med:.3} ms, slowest {slowest:.3} ms = {:.1}x the median; medians of {repeats} runs",
+        slowest / med
+    );
+    Ok(())
+}
