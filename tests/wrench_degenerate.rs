@@ -320,11 +320,22 @@ fn two_soft_fingers_at_the_ends_of_a_rod_have_the_closed_form_value() {
     let m = ContactModel::Sfcl { mu: 0.5, mu_s: 0.1 };
     let cs = vec![contact(x, -x, m), contact(-x, x, m)];
     let g = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant).unwrap();
+    // W_c^1 splits each bicone into its disc and its two spin tips; the tips' moments lie along
+    // the axis, so the pieces are still coaxial, and the two ends make the 4-D slice exact
+    // (the 6-D and the 5-D polytopes stopped uncertified at 1e-10 after ~600 support points)
+    for opts in [DistanceOptions::default(), audit()] {
+        let w1 = g.distance_with(Criterion::W1, &opts);
+        assert!(w1.force_closure && w1.bound < 0.0 && w1.certified, "{w1:?}");
+        assert!((w1.d + 1.0 / 104f64.sqrt()).abs() < 1e-12, "{w1:?}");
+        assert!(w1.iterations < 50, "{w1:?}");
+    }
     let w1 = g.distance(Criterion::W1);
-    assert!(w1.force_closure && w1.bound < 0.0, "{w1:?}");
-    assert!((w1.d + 1.0 / 104f64.sqrt()).abs() < 1e-12, "{w1:?}");
-    let wm = g.distance(Criterion::WM);
-    assert!(wm.force_closure && wm.bound < 0.0 && wm.d <= w1.d, "{wm:?}");
+    for opts in [DistanceOptions::default(), audit()] {
+        // it stopped at the 1000-point budget, uncertified, before the 4-D slice
+        let wm = g.distance_with(Criterion::WM, &opts);
+        assert!(wm.force_closure && wm.bound < 0.0 && wm.d <= w1.d, "{wm:?}");
+        assert!(wm.certified && wm.iterations < 100, "{wm:?}");
+    }
     // the elliptic law: the pure spin is the weakest wrench, d = −μ_s
     let m = ContactModel::Sfce { mu: 0.5, mu_s: 0.1 };
     let g = SpatialGrasp::new(

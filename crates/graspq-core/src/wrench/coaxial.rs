@@ -16,13 +16,26 @@
 //! Without the reduction the worst directions of such a grasp form a circle, and an inner
 //! polytope must resolve the whole circle to the certificate's width: two soft fingers at the
 //! ends of a rod filled half a million facets and stopped uncertified.
+//!
+//! **Two ends: a torus of symmetries.** The tangential columns of a contact at axial offset `s`
+//! (in the wrench coordinates, torques over the length scale) are `(t, s e × t)` for `t ⊥ e`;
+//! they span a plane `V(s)` of the 4-D space across the axis. When every frictional contact sits
+//! at one of two offsets `s1, s2` with `1 + s1 s2 = 0` — always true of the parallel jaw in the
+//! invariant frame, whose torque origin is the midpoint and whose length scale is the half
+//! width (eq. 31) — the planes `V(s1)` and `V(s2)` are orthogonal, and rotating each one on its
+//! own is an orthogonal map that fixes every contact's wrench set (a round friction cone about
+//! its normal; normal and spin columns lie along the axis). Each rotation turns the direction's
+//! component in its plane onto the plane's first column, so the maximum is attained on the 4-D
+//! slice `{q·f = 0, p·τ = 0}`. On the 5-D slice alone the worst directions of two SFCl fingers
+//! (rim and tip tied) still form a circle, and the polytope stopped at its budget uncertified.
 use super::grasp_matrix::ContactColumns;
 use super::support::Cone;
 
 /// A contact's wrench columns are along the axis `e` within this fraction of their size.
 const ALIGNED: f64 = 1e-12;
 
-/// The common unit axis of a coaxial grasp's normals (columns module docs), or `None`.
+/// The common unit axis of a coaxial grasp's normals (module docs), or `None`: every contact's
+/// normal column `a` has its force and its moment along one axis.
 pub(crate) fn coaxial_axis(cols: &[ContactColumns<6>], cone: Cone) -> Option<[f64; 3]> {
     if cone != Cone::Exact || cols.len() < 2 {
         return None;
@@ -39,14 +52,19 @@ pub(crate) fn coaxial_axis(cols: &[ContactColumns<6>], cone: Cone) -> Option<[f6
         let f = force(c);
         let nf = len(&f);
         let t = [c.a[3], c.a[4], c.a[5]];
-        let cross = [
-            f[1] * e[2] - f[2] * e[1],
-            f[2] * e[0] - f[0] * e[2],
-            f[0] * e[1] - f[1] * e[0],
-        ];
-        // the normal along the axis, and no moment from the normal force: the contact lies on
-        // the axis through the torque origin
-        if len(&cross) > ALIGNED * nf || len(&t) > ALIGNED * c.radius() {
+        let across = |v: &[f64; 3]| {
+            len(&[
+                v[1] * e[2] - v[2] * e[1],
+                v[2] * e[0] - v[0] * e[2],
+                v[0] * e[1] - v[1] * e[0],
+            ])
+        };
+        // The normal along the axis, and no moment across it: the contact lies on the axis
+        // through the torque origin (its normal force has no moment at all). A moment along
+        // the axis is a spin tip of a soft finger's bicone (`a ± μ_s s`, the pieces W_c^1
+        // splits SFCl contacts into), which the rotations about the axis fix too; a moment
+        // `(r − r0) × n` of a real contact is never along `n`.
+        if across(&f) > ALIGNED * nf || across(&t) > ALIGNED * c.radius() {
             return None;
         }
     }
@@ -78,50 +96,77 @@ pub(crate) fn axis_frame(e: &[f64; 3]) -> [[f64; 6]; 6] {
     m
 }
 
-/// Index of the dropped coordinate `q·f` in [`axis_frame`].
-const DROPPED: usize = 2;
+/// The rows of [`axis_frame`] kept on the 5-D slice: all but `q·f`.
+pub(crate) const SLICE5: [usize; 5] = [0, 1, 3, 4, 5];
 
-fn project(m: &[[f64; 6]; 6], v: &[f64; 6]) -> [f64; 5] {
-    let mut out = [0.0; 5];
-    let mut j = 0;
-    for (r, row) in m.iter().enumerate() {
-        if r == DROPPED {
+/// The rows kept on the 4-D slice of a two-ended grasp (module docs): all but `q·f` and `p·τ`.
+pub(crate) const SLICE4: [usize; 4] = [0, 1, 3, 5];
+
+/// Whether the torus of the module docs applies: every frictional contact's tangential columns
+/// are `(t, s e × t)` with `s` one of two offsets whose product is `−1`. `m` is [`axis_frame`].
+pub(crate) fn two_ended(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> bool {
+    let mut offsets: Vec<f64> = Vec::new();
+    for c in cols {
+        if c.model.mu() == 0.0 {
             continue;
         }
-        out[j] = (0..6).map(|c| row[c] * v[c]).sum();
-        j += 1;
+        for col in [&c.b, &c.c] {
+            let x: [f64; 6] = std::array::from_fn(|r| (0..6).map(|k| m[r][k] * col[k]).sum());
+            let size = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let (tp, tq) = (x[1], x[2]);
+            let t2 = tp * tp + tq * tq;
+            if size == 0.0 || t2 == 0.0 {
+                return false;
+            }
+            // e × (tp p + tq q) = tp q − tq p: the moment's (p, q) coordinates are s (−tq, tp)
+            let s = (x[5] * tp - x[4] * tq) / t2;
+            let off = [x[0], x[3], x[4] + s * tq, x[5] - s * tp];
+            if off.iter().any(|v| v.abs() > ALIGNED * size) {
+                return false;
+            }
+            if !offsets
+                .iter()
+                .any(|o| (o - s).abs() <= ALIGNED * (1.0 + s.abs()))
+            {
+                offsets.push(s);
+            }
+        }
     }
-    out
+    match offsets[..] {
+        [s1, s2] => (1.0 + s1 * s2).abs() <= 1e-10 * (1.0 + (s1 * s2).abs()),
+        _ => false,
+    }
 }
 
-/// The columns of the projected set `P W` on the slice (module docs).
-pub(crate) fn sliced(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> Vec<ContactColumns<5>> {
+/// The coordinates `rows` of `m v`.
+fn project<const K: usize>(m: &[[f64; 6]; 6], rows: &[usize; K], v: &[f64; 6]) -> [f64; K] {
+    std::array::from_fn(|j| (0..6).map(|c| m[rows[j]][c] * v[c]).sum())
+}
+
+/// The columns of the projected set `P W` on the slice of `rows` (module docs).
+pub(crate) fn sliced<const K: usize>(
+    m: &[[f64; 6]; 6],
+    rows: &[usize; K],
+    cols: &[ContactColumns<6>],
+) -> Vec<ContactColumns<K>> {
     cols.iter()
         .map(|c| ContactColumns {
-            a: project(m, &c.a),
-            b: project(m, &c.b),
-            c: project(m, &c.c),
-            s: project(m, &c.s),
+            a: project(m, rows, &c.a),
+            b: project(m, rows, &c.b),
+            c: project(m, rows, &c.c),
+            s: project(m, rows, &c.s),
             model: c.model,
         })
         .collect()
 }
 
-/// A direction of the slice as a direction of the wrench space (`Pᵀ` then back to the world).
-pub(crate) fn lift(m: &[[f64; 6]; 6], v: &[f64; 5]) -> [f64; 6] {
-    let mut w = [0.0; 6];
-    let mut j = 0;
-    for (r, x) in w.iter_mut().enumerate() {
-        if r == DROPPED {
-            continue;
-        }
-        *x = v[j];
-        j += 1;
-    }
+/// A direction of the slice of `rows` as a direction of the wrench space (`Pᵀ` then back to
+/// the world).
+pub(crate) fn lift<const K: usize>(m: &[[f64; 6]; 6], rows: &[usize; K], v: &[f64; K]) -> [f64; 6] {
     let mut out = [0.0; 6];
-    for (r, row) in m.iter().enumerate() {
+    for (j, &r) in rows.iter().enumerate() {
         for c in 0..6 {
-            out[c] += row[c] * w[r];
+            out[c] += m[r][c] * v[j];
         }
     }
     out

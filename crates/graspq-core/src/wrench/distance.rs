@@ -21,7 +21,7 @@
 //! lower bound of the true maximum; `bound` is a certified upper bound.
 use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
-use super::coaxial::{axis_frame, coaxial_axis, lift, sliced};
+use super::coaxial::{SLICE4, SLICE5, axis_frame, coaxial_axis, lift, sliced, two_ended};
 use super::contact::ContactModel;
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
@@ -290,7 +290,8 @@ fn linear_soft_fingers_as_pieces<const D: usize>(
 
 /// A spatial grasp whose contacts all lie on one line with their normals along it: the distance
 /// on the 5-D slice of [`super::coaxial`] (its worst directions form a circle in six
-/// dimensions); `None` for any other grasp.
+/// dimensions), or on the 4-D slice when its frictional contacts sit at two ends whose
+/// tangential planes are orthogonal (a torus of worst directions); `None` for any other grasp.
 fn coaxial_distance<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
@@ -312,15 +313,22 @@ fn coaxial_distance<const D: usize>(
         .collect();
     let e = coaxial_axis(&cols6, opts.cone)?;
     let frame = axis_frame(&e);
-    let r = unit_distance(&sliced(&frame, &cols6), criterion, opts);
-    let u = lift(&frame, &r.u.into());
+    let (d, u, force_closure, bound, certified, iterations) = if two_ended(&frame, &cols6) {
+        let r = unit_distance(&sliced(&frame, &SLICE4, &cols6), criterion, opts);
+        let u = lift(&frame, &SLICE4, &r.u.into());
+        (r.d, u, r.force_closure, r.bound, r.certified, r.iterations)
+    } else {
+        let r = unit_distance(&sliced(&frame, &SLICE5, &cols6), criterion, opts);
+        let u = lift(&frame, &SLICE5, &r.u.into());
+        (r.d, u, r.force_closure, r.bound, r.certified, r.iterations)
+    };
     Some(Distance {
-        d: r.d,
+        d,
         u: SVector::from_fn(|k, _| u[k]),
-        force_closure: r.force_closure,
-        bound: r.bound,
-        certified: r.certified,
-        iterations: r.iterations,
+        force_closure,
+        bound,
+        certified,
+        iterations,
     })
 }
 
