@@ -2,11 +2,12 @@
 //! first and the slow case of an exact method (their worst directions are ties, or whole
 //! curves): ZQ Example 1's cuboid at several `s1 + s2`, regular tetrahedral and octahedral
 //! contacts on a sphere, three contacts at 120° round a cylinder, and two antipodal pairs on a
-//! box, crossed at several offsets and on one pair of faces as a parallel jaw.
+//! box, crossed at several offsets and on one pair of faces as a parallel jaw; and the grasp
+//! users score most, a two-fingered parallel jaw of soft fingers (SFCl and SFCe, `μ_s = 0.05`).
 //!
-//! The same grasps as `benches/compare_qhull.py`'s symmetric set (PCwF, `μ = 0.5`), here in the
+//! The PCwF grasps (`μ = 0.5`) are `benches/compare_qhull.py`'s symmetric set, here in the
 //! invariant form (ZQ eqs. 28–32); the Python script times them in the classic form beside
-//! qhull. Each grasp is timed alone on one thread, `--repeats` times, and the table reports the
+//! qhull (which has no soft fingers). Each grasp is timed alone on one thread, `--repeats` times, and the table reports the
 //! median, then the set's median and its slowest grasp over that median.
 use crate::error::Result;
 use graspq_core::wrench as w;
@@ -16,11 +17,15 @@ use std::time::Instant;
 /// The friction coefficient of every contact of the set.
 const MU: f64 = 0.5;
 
-/// One grasp of the set: its name, contact points and inward normals.
-type Entry = (String, Vec<[f64; 3]>, Vec<[f64; 3]>);
+/// One grasp of the set: its name, contact points and inward normals, and its contact model.
+type Entry = (String, Vec<[f64; 3]>, Vec<[f64; 3]>, w::ContactModel);
+
+/// The torsion coefficient of the soft fingers of the set.
+const MU_S: f64 = 0.05;
 
 /// The symmetric set.
 pub fn symmetric_set() -> Vec<Entry> {
+    let pcwf = w::ContactModel::Pcwf { mu: MU };
     let mut out = Vec::new();
     let (ny, nz) = ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0]);
     let neg = |v: [f64; 3]| [-v[0], -v[1], -v[2]];
@@ -35,6 +40,7 @@ pub fn symmetric_set() -> Vec<Entry> {
                 [0.0, 0.0, -15.0],
             ],
             vec![ny, neg(ny), nz, neg(nz)],
+            pcwf,
         ));
     }
     let k = 1.0 / 3f64.sqrt();
@@ -43,6 +49,7 @@ pub fn symmetric_set() -> Vec<Entry> {
         "sphere tetrahedral".into(),
         tetra.clone(),
         tetra.iter().map(|&p| neg(p)).collect(),
+        pcwf,
     ));
     let octa: Vec<[f64; 3]> = (0..6)
         .map(|i| {
@@ -55,6 +62,7 @@ pub fn symmetric_set() -> Vec<Entry> {
         "sphere octahedral".into(),
         octa.clone(),
         octa.iter().map(|&p| neg(p)).collect(),
+        pcwf,
     ));
     let cyl: Vec<[f64; 3]> = (0..3)
         .map(|i| {
@@ -66,6 +74,7 @@ pub fn symmetric_set() -> Vec<Entry> {
         "cylinder 3 at 120deg".into(),
         cyl.clone(),
         cyl.iter().map(|&p| neg(p)).collect(),
+        pcwf,
     ));
     // a 2 x 1 x 1 box
     for (a, b) in [(0.0, 0.0), (0.3, 0.0), (0.5, 0.5), (0.8, -0.2)] {
@@ -78,6 +87,7 @@ pub fn symmetric_set() -> Vec<Entry> {
                 [-b, 0.0, -0.5],
             ],
             vec![ny, neg(ny), nz, neg(nz)],
+            pcwf,
         ));
     }
     for a in [0.2, 0.6] {
@@ -90,17 +100,35 @@ pub fn symmetric_set() -> Vec<Entry> {
                 [-a, -0.5, 0.0],
             ],
             vec![ny, neg(ny), ny, neg(ny)],
+            pcwf,
         ));
+    }
+    let x = [1.0, 0.0, 0.0];
+    for (name, model) in [
+        (
+            "parallel jaw 2 SFCl",
+            w::ContactModel::Sfcl { mu: MU, mu_s: MU_S },
+        ),
+        (
+            "parallel jaw 2 SFCe",
+            w::ContactModel::Sfce { mu: MU, mu_s: MU_S },
+        ),
+    ] {
+        out.push((name.into(), vec![x, neg(x)], vec![neg(x), x], model));
     }
     out
 }
 
 /// The grasp of one entry of [`symmetric_set`], in the invariant form.
-fn grasp(points: &[[f64; 3]], normals: &[[f64; 3]]) -> Result<w::SpatialGrasp> {
+fn grasp(
+    points: &[[f64; 3]],
+    normals: &[[f64; 3]],
+    model: w::ContactModel,
+) -> Result<w::SpatialGrasp> {
     let contacts = points
         .iter()
         .zip(normals)
-        .map(|(p, n)| w::SpatialContact::pcwf(Vector3::from(*p), Vector3::from(*n), MU))
+        .map(|(p, n)| w::SpatialContact::new(Vector3::from(*p), Vector3::from(*n), model, None))
         .collect::<graspq_core::Result<Vec<_>>>()?;
     Ok(w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant)?)
 }
@@ -119,8 +147,8 @@ fn median(v: &mut [f64]) -> f64 {
 /// Runs `graspq bench --symmetric` with the certificate width of `options`.
 pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
     outln!(
-        "graspq bench --symmetric: {} symmetric PCwF grasps (mu = {MU}), invariant form, one \
-         thread, tol {:e}",
+        "graspq bench --symmetric: {} symmetric grasps (mu = {MU}, soft fingers mu_s = {MU_S}), \
+         invariant form, one thread, tol {:e}",
         symmetric_set().len(),
         options.tol
     );
@@ -135,8 +163,8 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
         "median ms"
     );
     let mut w1_ms = Vec::new();
-    for (name, p, n) in symmetric_set() {
-        let g = grasp(&p, &n)?;
+    for (name, p, n, model) in symmetric_set() {
+        let g = grasp(&p, &n, model)?;
         for (label, crit) in [("w1", w::Criterion::W1), ("wm", w::Criterion::WM)] {
             let mut ms = Vec::with_capacity(repeats);
             let mut last = None;
@@ -148,7 +176,8 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
             }
             let r = last.expect("repeats >= 1");
             let med = median(&mut ms);
-            if crit == w::Criterion::W1 {
+            // the summary is over the PCwF set that issue 14's target names
+            if crit == w::Criterion::W1 && matches!(model, w::ContactModel::Pcwf { .. }) {
                 w1_ms.push(med);
             }
             outln!(
@@ -166,7 +195,8 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
     let slowest = w1_ms.iter().copied().fold(0.0, f64::max);
     let med = median(&mut w1_ms);
     outln!(
-        "w1: set median {med:.3} ms, slowest {slowest:.3} ms = {:.1}x the median; medians of {repeats} runs",
+        "w1 over the PCwF grasps: set median {med:.3} ms, slowest {slowest:.3} ms = {:.1}x the \
+         median; medians of {repeats} runs",
         slowest / med
     );
     Ok(())

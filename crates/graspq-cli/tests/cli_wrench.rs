@@ -287,7 +287,7 @@ fn bench_symmetric_times_every_grasp_of_the_set() {
         .filter(|l| l.contains(" w1 ") || l.contains(" wm "))
         .map(|l| l.split_whitespace().collect())
         .collect();
-    assert_eq!(rows.len(), 28, "14 grasps x 2 criteria:\n{s}");
+    assert_eq!(rows.len(), 32, "16 grasps x 2 criteria:\n{s}");
     for r in &rows {
         let n = r.len();
         assert_eq!((r[n - 5], r[n - 3]), ("yes", "true"), "{r:?}");
@@ -305,7 +305,13 @@ fn bench_symmetric_times_every_grasp_of_the_set() {
     // about y, from the z couple's friction along x at 15 mm, 2 mu 15 = 15.
     assert!((d("sphere octahedral", "wm") + 2.0).abs() < 1e-6, "{s}");
     assert!((d("zq cuboid s1+s2=0", "wm") + 15.0).abs() < 1e-5, "{s}");
-    assert!(s.contains("w1: set median"), "{s}");
+    // the parallel jaw of two SFCl fingers: h(θ) = max(μ_s cos θ, μ sin θ) between the spin
+    // and a tangential force, least at tan θ = μ_s/μ: d = −μ μ_s/√(μ² + μ_s²); and SFCe: −μ_s
+    let (mu, mu_s) = (0.5f64, 0.05f64);
+    let sfcl = -mu * mu_s / (mu * mu + mu_s * mu_s).sqrt();
+    assert!((d("parallel jaw 2 SFCl", "w1") - sfcl).abs() < 1e-6, "{s}");
+    assert!((d("parallel jaw 2 SFCe", "w1") + mu_s).abs() < 1e-6, "{s}");
+    assert!(s.contains("w1 over the PCwF grasps: set median"), "{s}");
 }
 
 #[test]
