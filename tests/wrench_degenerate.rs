@@ -624,3 +624,65 @@ proptest! {
         check_planar(&planar_contacts(&raw), angle, shift, 10f64.powf(log_scale), true)?;
     }
 }
+
+/// A two-fingered parallel jaw squeezing along its axis is solved on a 4-D slice (its frictional
+/// contacts sit at two axial offsets; `coaxial.rs`), in the invariant frame and in classic
+/// frames whose origin lies on the axis at any offset and with any length scale. Checked
+/// against the 6-D objective itself: `q(u*) = d`, and no direction reached by gradient ascent
+/// from 200 random starts beats the certified bound.
+#[test]
+fn a_parallel_jaw_is_solved_on_its_4d_slice_in_every_frame_on_its_axis() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+    let rot = Rotation3::from_euler_angles(0.4, -1.1, 0.7);
+    let axis = rot * Vector3::x();
+    let soft = [
+        ContactModel::Sfcl {
+            mu: 0.5,
+            mu_s: 0.05,
+        },
+        ContactModel::Sfce { mu: 0.4, mu_s: 0.1 },
+    ];
+    let mut frames = vec![TorqueFrame::Invariant];
+    for o in [0.0, 0.3, -0.7] {
+        for length in [0.5, 1.0, 2.0, 3.0] {
+            frames.push(TorqueFrame::Classic {
+                origin: Vector3::new(0.2, -0.1, 0.3) + o * axis,
+                length,
+            });
+        }
+    }
+    let centre = Vector3::new(0.2, -0.1, 0.3);
+    for (a, b) in [(soft[0], soft[0]), (soft[1], soft[1]), (soft[0], soft[1])] {
+        let cs = vec![
+            contact(centre + axis, -axis, a),
+            contact(centre - 0.6 * axis, axis, b),
+        ];
+        for frame in &frames {
+            let g = SpatialGrasp::new(cs.clone(), *frame).unwrap();
+            for crit in [Criterion::W1, Criterion::WM] {
+                let r = g.distance_with(crit, &audit());
+                let name = format!("{a:?} {b:?} {frame:?} {crit:?}");
+                assert!(
+                    r.force_closure && r.certified && r.iterations < 400,
+                    "{name}: {r:?}"
+                );
+                let (q, _) = g.objective(&r.u, crit, Cone::Exact);
+                assert!(
+                    (q - r.d).abs() <= 1e-12 * r.d.abs(),
+                    "{name}: q(u*) = {q}, {r:?}"
+                );
+                let eps = 1e-9 * r.d.abs();
+                for _ in 0..200 {
+                    let mut u = Vector6::from_fn(|_, _| rng.random::<f64>() - 0.5).normalize();
+                    for step in 0..60 {
+                        let (q, grad) = g.objective(&u, crit, Cone::Exact);
+                        assert!(q <= r.bound + eps, "{name}: q = {q} > bound at {u:?}");
+                        let t = grad - grad.dot(&u) * u;
+                        u = (u + (0.3 / (1.0 + step as f64)) * t).normalize();
+                    }
+                }
+            }
+        }
+    }
+}

@@ -17,17 +17,22 @@
 //! polytope must resolve the whole circle to the certificate's width: two soft fingers at the
 //! ends of a rod filled half a million facets and stopped uncertified.
 //!
-//! **Two ends: a torus of symmetries.** The tangential columns of a contact at axial offset `s`
-//! (in the wrench coordinates, torques over the length scale) are `(t, s e × t)` for `t ⊥ e`;
-//! they span a plane `V(s)` of the 4-D space across the axis. When every frictional contact sits
-//! at one of two offsets `s1, s2` with `1 + s1 s2 = 0` — always true of the parallel jaw in the
-//! invariant frame, whose torque origin is the midpoint and whose length scale is the half
-//! width (eq. 31) — the planes `V(s1)` and `V(s2)` are orthogonal, and rotating each one on its
-//! own is an orthogonal map that fixes every contact's wrench set (a round friction cone about
-//! its normal; normal and spin columns lie along the axis). Each rotation turns the direction's
-//! component in its plane onto the plane's first column, so the maximum is attained on the 4-D
-//! slice `{q·f = 0, p·τ = 0}`. On the 5-D slice alone the worst directions of two SFCl fingers
-//! (rim and tip tied) still form a circle, and the polytope stopped at its budget uncertified.
+//! **Two ends: the 4-D slice.** Across the axis, write a direction's force part as `z = u_f`
+//! and its torque part as `w = −e × u_τ` (both 2-D, where a rotation about the axis turns both
+//! alike). A contact at axial offset `s` (torques over the length scale) has tangential columns
+//! `(t, s e × t)`, `t ⊥ e`, so its support function sees the direction only through the norm of
+//! `z + s w` (its friction disc is round), besides the components along the axis, which its
+//! normal and spin columns use. When every frictional contact sits at one of two offsets
+//! `s1 ≠ s2`, `q` depends on `|A|` and `|B|` only, `A = z + s1 w`, `B = z + s2 w`, and not on
+//! the angle `θ` between `A` and `B`; while `|u|² = |u_e|² + |z|² + |w|²` is
+//! `const − 2 (1 + s1 s2) Re(A B̄)/(s2 − s1)²`, extreme at `θ = 0` or `π`. `q` is positively
+//! homogeneous, so its maximum over the sphere is attained where `|u|` is extreme for the
+//! `(|A|, |B|)` of the maximiser — at `A ∥ B` — and a rotation about the axis then turns both
+//! onto `p`: the 4-D slice `{q·f = 0, p·τ = 0}` holds a maximiser. In the invariant frame a
+//! two-fingered parallel jaw has `s1 s2 = −1` (the torque origin is the midpoint and the
+//! length scale the half width, eq. 31): `|u|` does not depend on `θ` at all, and the worst
+//! directions of two SFCl fingers (rim and tip tied) form a torus, of which the 5-D slice
+//! still held a circle: the polytope stopped at its budget uncertified there.
 use super::grasp_matrix::ContactColumns;
 use super::support::Cone;
 
@@ -102,8 +107,8 @@ pub(crate) const SLICE5: [usize; 5] = [0, 1, 3, 4, 5];
 /// The rows kept on the 4-D slice of a two-ended grasp (module docs): all but `q·f` and `p·τ`.
 pub(crate) const SLICE4: [usize; 4] = [0, 1, 3, 5];
 
-/// Whether the torus of the module docs applies: every frictional contact's tangential columns
-/// are `(t, s e × t)` with `s` one of two offsets whose product is `−1`. `m` is [`axis_frame`].
+/// Whether the 4-D slice of the module docs applies: every frictional contact's tangential
+/// columns are `(t, s e × t)` with `s` one of two distinct offsets. `m` is [`axis_frame`].
 pub(crate) fn two_ended(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> bool {
     let mut offsets: Vec<f64> = Vec::new();
     for c in cols {
@@ -132,10 +137,7 @@ pub(crate) fn two_ended(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> bool {
             }
         }
     }
-    match offsets[..] {
-        [s1, s2] => (1.0 + s1 * s2).abs() <= 1e-10 * (1.0 + (s1 * s2).abs()),
-        _ => false,
-    }
+    offsets.len() == 2
 }
 
 /// The coordinates `rows` of `m v`.

@@ -290,8 +290,8 @@ fn linear_soft_fingers_as_pieces<const D: usize>(
 
 /// A spatial grasp whose contacts all lie on one line with their normals along it: the distance
 /// on the 5-D slice of [`super::coaxial`] (its worst directions form a circle in six
-/// dimensions), or on the 4-D slice when its frictional contacts sit at two ends whose
-/// tangential planes are orthogonal (a torus of worst directions); `None` for any other grasp.
+/// dimensions), or on the 4-D slice when its frictional contacts sit at two ends (a parallel
+/// jaw); `None` for any other grasp.
 fn coaxial_distance<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
