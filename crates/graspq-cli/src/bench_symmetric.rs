@@ -43,14 +43,14 @@ pub fn symmetric_set() -> Vec<Entry> {
             pcwf,
         ));
     }
+    // contacts on a unit sphere or circle, normals towards its centre
+    let radial = |name: &str, points: Vec<[f64; 3]>| -> Entry {
+        let normals = points.iter().map(|&p| neg(p)).collect();
+        (name.into(), points, normals, pcwf)
+    };
     let k = 1.0 / 3f64.sqrt();
     let tetra = vec![[k, k, k], [k, -k, -k], [-k, k, -k], [-k, -k, k]];
-    out.push((
-        "sphere tetrahedral".into(),
-        tetra.clone(),
-        tetra.iter().map(|&p| neg(p)).collect(),
-        pcwf,
-    ));
+    out.push(radial("sphere tetrahedral", tetra));
     let octa: Vec<[f64; 3]> = (0..6)
         .map(|i| {
             let mut v = [0.0; 3];
@@ -58,24 +58,14 @@ pub fn symmetric_set() -> Vec<Entry> {
             v
         })
         .collect();
-    out.push((
-        "sphere octahedral".into(),
-        octa.clone(),
-        octa.iter().map(|&p| neg(p)).collect(),
-        pcwf,
-    ));
+    out.push(radial("sphere octahedral", octa));
     let cyl: Vec<[f64; 3]> = (0..3)
         .map(|i| {
             let t = 2.0 * std::f64::consts::PI * i as f64 / 3.0;
             [t.cos(), t.sin(), 0.0]
         })
         .collect();
-    out.push((
-        "cylinder 3 at 120deg".into(),
-        cyl.clone(),
-        cyl.iter().map(|&p| neg(p)).collect(),
-        pcwf,
-    ));
+    out.push(radial("cylinder 3 at 120deg", cyl));
     // a 2 x 1 x 1 box
     for (a, b) in [(0.0, 0.0), (0.3, 0.0), (0.5, 0.5), (0.8, -0.2)] {
         out.push((
