@@ -360,7 +360,50 @@ fn answer<const D: usize>(
 }
 
 /// [`distance_of`] on a wrench set of extent about one.
+///
+/// A `W_c^M` search whose budget ran out with its interval `[d, bound]` straddling zero (a
+/// boundary grasp whose polytope lagged: `d = −1.5e-11`, `bound = 4e-16`, "force closure") is
+/// settled by `W_c^1`, which holds the same origin on its boundary or in its interior: every
+/// primitive set `W_i` lies in `W_c^1`, so a direction `u` that supports `W_c^1` at the origin
+/// (`q_{W_c^1}(u) = 0`) puts every `W_i`, and so their Minkowski sums, in `{uᵀx ≥ 0}`, and
+/// `q_{W_c^M}(u) = 0` is attained; a force-closure `W_c^1` bounds `d(0, W_c^M) ≤ d(0, W_c^1) < 0`
+/// (`W_c^1 ⊂ W_c^M`).
 fn unit_distance<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Distance<D> {
+    let r = unit_distance_search(cols, criterion, opts);
+    if criterion != Criterion::WM || r.certified || !r.force_closure {
+        return r;
+    }
+    let set = WrenchSet {
+        cols,
+        criterion,
+        cone: opts.cone,
+    };
+    let zero = set.zero();
+    if r.bound < -zero {
+        return r;
+    }
+    let r1 = unit_distance_search(cols, Criterion::W1, opts);
+    let iterations = r.iterations + r1.iterations;
+    if r1.force_closure {
+        let bound = r.bound.min(r1.bound).max(r.d);
+        let u: [f64; D] = r.u.into();
+        return answer(r.d, bound, u, zero, opts.tol, iterations);
+    }
+    let u: [f64; D] = r1.u.into();
+    let q = set.q(&u);
+    if q > r.d {
+        answer(q, r.bound.max(q), u, zero, opts.tol, iterations)
+    } else {
+        r
+    }
+}
+
+/// The search of [`unit_distance`]: GJK, then the inner polytope and the polish.
+fn unit_distance_search<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     opts: &DistanceOptions,
