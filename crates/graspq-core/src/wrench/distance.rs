@@ -233,11 +233,13 @@ fn power_of_two(x: f64) -> (f64, f64) {
 /// homogeneous of degree one in `W` (ZQ Theorem 1's `G' = λG`), the scaling is exact, and
 /// every tolerance below is then relative to the set's size. Lengths of 1e±100, friction
 /// coefficients of 1e13 and torsion coefficients of 1e6 give the same digits as unit ones.
+/// Extreme coefficients are first folded into their columns ([`ContactColumns::folded`]).
 pub(crate) fn distance_of<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     opts: &DistanceOptions,
 ) -> Distance<D> {
+    let cols: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
     let extent = cols.iter().map(|c| c.extent()).fold(0.0, f64::max);
     let (size, inv) = power_of_two(extent);
     let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.scaled(inv)).collect();

@@ -86,6 +86,43 @@ impl<const D: usize> ContactColumns<D> {
         inf(&self.a) + m.mu() * (inf(&self.b) + inf(&self.c)) + m.mu_s() * inf(&self.s)
     }
 
+    /// The same primitive set with an extreme friction coefficient's binary exponent folded
+    /// into its columns: `μ = m·2^e` outside `[1e-50, 1e50]` becomes `m` with `b, c` times `2^e`,
+    /// and likewise `μ_s` with `s` (eqs. 2–4 depend on `μ b` and `μ_s s` only, so `W_i` is
+    /// unchanged, and every product is the same up to an exact power of two). The support
+    /// functions square the coefficients (eq. 45): `μ_s = 1e300` on a column of size `1e-300`
+    /// would overflow one factor and underflow the other (a `d = −inf` the fuzzer found).
+    /// Powers of two change no digit, so a change of unit by one still gives the same bits.
+    pub fn folded(&self) -> Self {
+        let extreme = |k: f64| k != 0.0 && !(1e-50..=1e50).contains(&k);
+        // k = m·2^e with m of order one; 2^e is exact, and so are m and the scaled columns
+        let split = |k: f64| {
+            let p = 2f64.powi(k.log2().floor() as i32);
+            (k / p, p)
+        };
+        let times = |v: &[f64; D], p: f64| v.map(|x| x * p);
+        let mut out = *self;
+        let (mut mu, mut mu_s) = (self.model.mu(), self.model.mu_s());
+        if extreme(mu) {
+            let (m, p) = split(mu);
+            out.b = times(&self.b, p);
+            out.c = times(&self.c, p);
+            mu = m;
+        }
+        if extreme(mu_s) {
+            let (m, p) = split(mu_s);
+            out.s = times(&self.s, p);
+            mu_s = m;
+        }
+        out.model = match self.model {
+            ContactModel::Fpc => ContactModel::Fpc,
+            ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
+            ContactModel::Sfcl { .. } => ContactModel::Sfcl { mu, mu_s },
+            ContactModel::Sfce { .. } => ContactModel::Sfce { mu, mu_s },
+        };
+        out
+    }
+
     /// The columns of the primitive set `f·W_i` (every column times `f`; the friction
     /// coefficients, which are ratios, stay). With `f` a power of two this is exact.
     pub fn scaled(&self, f: f64) -> Self {
