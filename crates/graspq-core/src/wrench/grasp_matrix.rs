@@ -93,8 +93,16 @@ impl<const D: usize> ContactColumns<D> {
     /// functions square the coefficients (eq. 45): `μ_s = 1e300` on a column of size `1e-300`
     /// would overflow one factor and underflow the other (a `d = −inf` the fuzzer found).
     /// Powers of two change no digit, so a change of unit by one still gives the same bits.
+    ///
+    /// A coefficient whose term is negligible (`μ‖b‖ < 1e-100 ‖a‖`, e.g. a subnormal `μ`) is left
+    /// alone: folding it would make its columns subnormal, and its square underflows to the
+    /// frictionless answer it stands for.
     pub fn folded(&self) -> Self {
-        let extreme = |k: f64| k != 0.0 && !(1e-50..=1e50).contains(&k);
+        let inf = |v: &[f64; D]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let normal = inf(&self.a);
+        let extreme = |k: f64, cols: f64| {
+            k != 0.0 && !(1e-50..=1e50).contains(&k) && k * cols >= 1e-100 * normal
+        };
         // k = m·2^e with m of order one; 2^e is exact, and so are m and the scaled columns
         let split = |k: f64| {
             let p = 2f64.powi(k.log2().floor() as i32);
@@ -103,13 +111,13 @@ impl<const D: usize> ContactColumns<D> {
         let times = |v: &[f64; D], p: f64| v.map(|x| x * p);
         let mut out = *self;
         let (mut mu, mut mu_s) = (self.model.mu(), self.model.mu_s());
-        if extreme(mu) {
+        if extreme(mu, inf(&self.b).max(inf(&self.c))) {
             let (m, p) = split(mu);
             out.b = times(&self.b, p);
             out.c = times(&self.c, p);
             mu = m;
         }
-        if extreme(mu_s) {
+        if extreme(mu_s, inf(&self.s)) {
             let (m, p) = split(mu_s);
             out.s = times(&self.s, p);
             mu_s = m;
