@@ -51,7 +51,7 @@ pub struct Args {
 }
 
 /// Median of `v` (mean of the two middle values for an even length); `None` if empty.
-fn median(v: &mut [f64]) -> Option<f64> {
+pub(crate) fn median(v: &mut [f64]) -> Option<f64> {
     if v.is_empty() {
         return None;
     }

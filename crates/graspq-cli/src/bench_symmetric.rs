@@ -9,6 +9,7 @@
 //! invariant form (ZQ eqs. 28–32); the Python script times them in the classic form beside
 //! qhull (which has no soft fingers). Each grasp is timed alone on one thread, `--repeats` times, and the table reports the
 //! median, then the set's median and its slowest grasp over that median.
+use crate::bench_cmd::median;
 use crate::error::Result;
 use graspq_core::wrench as w;
 use nalgebra::Vector3;
@@ -123,17 +124,6 @@ fn grasp(
     Ok(w::SpatialGrasp::new(contacts, w::TorqueFrame::Invariant)?)
 }
 
-/// Median of a non-empty slice.
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let k = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[k]
-    } else {
-        0.5 * (v[k - 1] + v[k])
-    }
-}
-
 /// Runs `graspq bench --symmetric` with the certificate width of `options`.
 pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
     outln!(
@@ -165,7 +155,7 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
                 last = Some(r);
             }
             let r = last.expect("repeats >= 1");
-            let med = median(&mut ms);
+            let med = median(&mut ms).expect("repeats >= 1");
             // the summary is over the PCwF set that issue 14's target names
             if crit == w::Criterion::W1 && matches!(model, w::ContactModel::Pcwf { .. }) {
                 w1_ms.push(med);
@@ -183,7 +173,7 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
         }
     }
     let slowest = w1_ms.iter().copied().fold(0.0, f64::max);
-    let med = median(&mut w1_ms);
+    let med = median(&mut w1_ms).expect("the set has PCwF grasps");
     outln!(
         "w1 over the PCwF grasps: set median {med:.3} ms, slowest {slowest:.3} ms = {:.1}x the \
          median; medians of {repeats} runs",

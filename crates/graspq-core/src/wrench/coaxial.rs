@@ -116,7 +116,7 @@ pub(crate) fn two_ended(m: &[[f64; 6]; 6], cols: &[ContactColumns<6>]) -> bool {
             continue;
         }
         for col in [&c.b, &c.c] {
-            let x: [f64; 6] = std::array::from_fn(|r| (0..6).map(|k| m[r][k] * col[k]).sum());
+            let x = project(m, &[0, 1, 2, 3, 4, 5], col);
             let size = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let (tp, tq) = (x[1], x[2]);
             let t2 = tp * tp + tq * tq;

@@ -239,10 +239,13 @@ pub(crate) fn distance_of<const D: usize>(
     criterion: Criterion,
     opts: &DistanceOptions,
 ) -> Distance<D> {
-    let cols: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
-    let extent = cols.iter().map(|c| c.extent()).fold(0.0, f64::max);
+    // one buffer: folded, measured, then scaled in place
+    let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
+    let extent = unit.iter().map(|c| c.extent()).fold(0.0, f64::max);
     let (size, inv) = power_of_two(extent);
-    let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.scaled(inv)).collect();
+    for c in &mut unit {
+        *c = c.scaled(inv);
+    }
     if criterion == Criterion::W1 && opts.cone == Cone::Exact {
         unit = linear_soft_fingers_as_pieces(&unit);
     }
@@ -315,23 +318,31 @@ fn coaxial_distance<const D: usize>(
         .collect();
     let e = coaxial_axis(&cols6, opts.cone)?;
     let frame = axis_frame(&e);
-    let (d, u, force_closure, bound, certified, iterations) = if two_ended(&frame, &cols6) {
-        let r = unit_distance(&sliced(&frame, &SLICE4, &cols6), criterion, opts);
-        let u = lift(&frame, &SLICE4, &r.u.into());
-        (r.d, u, r.force_closure, r.bound, r.certified, r.iterations)
+    Some(if two_ended(&frame, &cols6) {
+        on_slice(&frame, &SLICE4, &cols6, criterion, opts)
     } else {
-        let r = unit_distance(&sliced(&frame, &SLICE5, &cols6), criterion, opts);
-        let u = lift(&frame, &SLICE5, &r.u.into());
-        (r.d, u, r.force_closure, r.bound, r.certified, r.iterations)
-    };
-    Some(Distance {
-        d,
-        u: SVector::from_fn(|k, _| u[k]),
-        force_closure,
-        bound,
-        certified,
-        iterations,
+        on_slice(&frame, &SLICE5, &cols6, criterion, opts)
     })
+}
+
+/// The distance on the slice of `rows` of [`super::coaxial`], lifted back to `D` dimensions.
+fn on_slice<const K: usize, const D: usize>(
+    frame: &[[f64; 6]; 6],
+    rows: &[usize; K],
+    cols6: &[ContactColumns<6>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Distance<D> {
+    let r = unit_distance(&sliced(frame, rows, cols6), criterion, opts);
+    let u = lift(frame, rows, &r.u.into());
+    Distance {
+        d: r.d,
+        u: SVector::from_fn(|k, _| u[k]),
+        force_closure: r.force_closure,
+        bound: r.bound,
+        certified: r.certified,
+        iterations: r.iterations,
+    }
 }
 
 /// The answer from a certified interval `[d, bound]` attained at `u` (ZQ eq. 8's three cases):
