@@ -230,7 +230,7 @@ fn to_py<const D: usize>(r: w::Distance<D>) -> PyDistance {
     }
 }
 
-enum AnyGrasp {
+pub(crate) enum AnyGrasp {
     Spatial(w::SpatialGrasp),
     Planar(w::PlanarGrasp),
 }
@@ -239,10 +239,10 @@ enum AnyGrasp {
 /// eqs. 5–7 with `torque_origin` / `length_scale`).
 #[pyclass(frozen, name = "Grasp", module = "graspq")]
 pub struct PyGrasp {
-    inner: AnyGrasp,
+    pub(crate) inner: AnyGrasp,
 }
 
-fn cone(edges: Option<Int>) -> PyResult<w::Cone> {
+pub(crate) fn cone(edges: Option<Int>) -> PyResult<w::Cone> {
     match opt_count(edges, "cone_edges")? {
         None => Ok(w::Cone::Exact),
         Some(n) => py(w::Cone::linearised(n)),
@@ -251,7 +251,7 @@ fn cone(edges: Option<Int>) -> PyResult<w::Cone> {
 
 /// The distance options of `cone_edges` and `tol` (None = the core default), checked by
 /// [`w::DistanceOptions::validate`] so that a bad `tol` raises `OutOfRangeError` naming it.
-fn opts(edges: Option<Int>, tol: Option<f64>) -> PyResult<w::DistanceOptions> {
+pub(crate) fn opts(edges: Option<Int>, tol: Option<f64>) -> PyResult<w::DistanceOptions> {
     let d = w::DistanceOptions::default();
     let o = w::DistanceOptions {
         cone: cone(edges)?,
@@ -432,7 +432,10 @@ impl PyGrasp {
     }
 }
 
-fn batch3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<(usize, usize, usize, Vec<f64>)> {
+pub(crate) fn batch3(
+    obj: &Bound<'_, PyAny>,
+    item: &str,
+) -> PyResult<(usize, usize, usize, Vec<f64>)> {
     let a = dense(obj)?;
     if a.shape.len() != 3 || !(a.shape[2] == 2 || a.shape[2] == 3) {
         return Err(shape_error(item, "(B, m, 3) or (B, m, 2)", &a.shape));

@@ -44,6 +44,7 @@ pub(crate) mod inscribed_radius;
 pub(crate) mod linalg;
 pub mod names;
 pub(crate) mod nearest_point;
+mod physical;
 pub(crate) mod polish;
 pub(crate) mod ray_exit;
 pub mod support;
