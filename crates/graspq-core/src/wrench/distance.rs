@@ -239,6 +239,26 @@ pub(crate) fn distance_of<const D: usize>(
     criterion: Criterion,
     opts: &DistanceOptions,
 ) -> Distance<D> {
+    distance_of_columns(cols, criterion, opts, true)
+}
+
+/// [`distance_of`] for columns that need not come from contacts (e.g. a linear image `T⁻¹ W`
+/// of a task ellipsoid): the coaxial slices of [`super::coaxial`] rest on the rotational
+/// symmetry of real contacts, which a general linear map breaks, so they are not tried.
+pub(crate) fn distance_of_linear_image<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Distance<D> {
+    distance_of_columns(cols, criterion, opts, false)
+}
+
+fn distance_of_columns<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+    coaxial: bool,
+) -> Distance<D> {
     // one buffer: folded, measured, then scaled in place
     let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
     let extent = unit.iter().map(|c| c.extent()).fold(0.0, f64::max);
@@ -249,7 +269,9 @@ pub(crate) fn distance_of<const D: usize>(
     if criterion == Criterion::W1 && opts.cone == Cone::Exact {
         unit = linear_soft_fingers_as_pieces(&unit);
     }
-    let mut r = coaxial_distance(&unit, criterion, opts)
+    let mut r = coaxial
+        .then(|| coaxial_distance(&unit, criterion, opts))
+        .flatten()
         .unwrap_or_else(|| unit_distance(&unit, criterion, opts));
     r.d *= size;
     r.bound *= size;

@@ -16,15 +16,15 @@
 //! of a flat set. At most `2D` extra support queries, and the answer does not depend on the
 //! frame the grasp is written in.
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
-use super::aggregate::WrenchSet;
 use super::linalg::{dot, norm, scale, sub};
+use super::support_map::SupportMap;
 
 /// What [`initial_simplex`] found.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Start<const D: usize> {
     /// `D + 1` affinely independent support points.
     Simplex(Vec<[f64; D]>),
-    /// The set lies within [`WrenchSet::zero`] of a hyperplane with this unit normal: its
+    /// The set lies within [`SupportMap::zero`] of a hyperplane with this unit normal: its
     /// interior is empty.
     Flat([f64; D]),
 }
@@ -66,7 +66,7 @@ fn complement<const D: usize>(dirs: &[[f64; D]]) -> [f64; D] {
 /// The first simplex of the inner polytope from `seeds` (e.g. the GJK corral) and the support
 /// points of the axis directions, or a normal of the flat set (module docs).
 pub(crate) fn initial_simplex<const D: usize>(
-    set: &WrenchSet<'_, D>,
+    set: &impl SupportMap<D>,
     seeds: &[[f64; D]],
 ) -> Start<D> {
     let radius = set.radius().max(f64::MIN_POSITIVE);

@@ -22,10 +22,10 @@
 //! mapping; that simplex need not contain the origin (the hull's facets are oriented outward
 //! from the simplex's centroid, see [`super::inner_hull`]).
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
-use super::aggregate::WrenchSet;
 use super::initial_simplex::{Start, initial_simplex};
 use super::inner_hull::Hull;
 use super::linalg::{dot, norm, scale, sub};
+use super::support_map::SupportMap;
 
 /// Live facets beyond which the search stops with the interval it has (~90 MB of facets).
 const MAX_FACETS: usize = 1 << 19;
@@ -53,7 +53,7 @@ pub enum Inscribed<const D: usize> {
         /// `h_W(ν) < 0`.
         h: f64,
     },
-    /// `W` has empty interior: it lies within [`WrenchSet::zero`] of a hyperplane
+    /// `W` has empty interior: it lies within [`SupportMap::zero`] of a hyperplane
     /// ([`initial_simplex`]), so its inscribed radius is zero.
     Flat {
         /// Unit normal of the flat set (or of its thinnest direction).
@@ -64,7 +64,7 @@ pub enum Inscribed<const D: usize> {
 /// The inscribed radius of `set` about the origin with a certified interval (module docs).
 /// `seeds` are extra support points to start from (e.g. the GJK corral).
 pub fn inscribed_radius<const D: usize>(
-    set: &WrenchSet<'_, D>,
+    set: &impl SupportMap<D>,
     seeds: &[[f64; D]],
     tol: f64,
     max_iter: usize,

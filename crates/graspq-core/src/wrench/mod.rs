@@ -46,8 +46,11 @@ pub mod names;
 pub(crate) mod nearest_point;
 mod physical;
 pub(crate) mod polish;
+mod preimage;
 pub(crate) mod ray_exit;
 pub mod support;
+mod support_map;
+pub mod task_scale;
 pub mod zq_cuboid;
 
 pub use aggregate::{Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated};
@@ -61,4 +64,5 @@ pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use names::ContactKind;
 pub use support::Cone;
+pub use task_scale::{TaskScale, TaskWorst};
 pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};

@@ -1,0 +1,255 @@
+//! Task wrench sets (Borst et al.'s task wrench space, Pollard's object wrench space): the
+//! largest `λ` such that `λ·S` lies inside the grasp's wrench set `W` (`W_c^1` or `W_c^M`, ZQ
+//! eqs. 24–27 and 38–40, exact cones), in the user's units with torques about `about`
+//! ([`super::physical`]).
+//!
+//! * **Ellipsoid** `S = {T v : ‖v‖ ≤ 1}` with `T` of shape `D × k` and full column rank `k`.
+//!   `λS ⊂ W` ⇔ `λ v ∈ P = {v : T v ∈ W}` for every unit `v`, so `λ` is the inscribed radius of
+//!   `P` about the origin. For `k = D`, `P = T⁻¹W` is the wrench set of the columns `T⁻¹a_i,
+//!   T⁻¹b_i, …` (a linear image keeps every primitive set `W_i` and their hull and Minkowski sums),
+//!   so `λ = −d(0, T⁻¹W)` with the certificate of ZQ eqs. 36–37 ([`super::distance`]). For
+//!   `k < D`, `P` is a section of `W`, whose support function `h_P(y) = max{yᵀv : T v ∈ W}` is a
+//!   small SOCP ([`crate::solve::preimage`]); the same inner-polytope search then brackets its
+//!   inscribed radius ([`super::inscribed_radius`]). `T = I` gives `λ = −d` of the classic frame
+//!   with origin `about` and `L = 1`.
+//! * **Polytope** `S = conv{w_k}`: `W` is convex and holds the origin, so `λS ⊂ W` ⇔ every
+//!   `λ w_k ∈ W`, and `λ = min_k t(w_k)`, the rays of [`super::forces`].
+use super::aggregate::Criterion;
+use super::distance::{DistanceOptions, distance_of_linear_image};
+use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
+use super::preimage::section_radius;
+use crate::error::{GraspqError, Result};
+use nalgebra::{DMatrix, SVector, Vector2, Vector3};
+
+/// What limits the scale: the worst direction of an ellipsoid or the worst vertex of a polytope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TaskWorst<const D: usize> {
+    /// The point `T v*` (`‖v*‖ = 1`) of `S` whose multiple `λ T v*` reaches the boundary of `W`.
+    Direction(SVector<f64, D>),
+    /// The index `k` of the polytope's vertex `w_k` with the smallest ray `t(w_k) = λ`.
+    Wrench(usize),
+}
+
+/// The largest `λ` with `λ·S ⊂ W` and its certificate (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TaskScale<const D: usize> {
+    /// `λ`: for an ellipsoid the value attained by the worst direction (`λ S` pokes out of `W`
+    /// beyond it), for a polytope the smallest ray reached by admissible contact forces.
+    pub scale: f64,
+    /// The other end of the certified interval: the true `λ` lies between `scale` and `bound`
+    /// (for an ellipsoid `bound ≤ scale`, `λ·S ⊂ W` is certain for `λ ≤ bound`; for a polytope
+    /// `bound ≥ scale`, from the conic solver's dual).
+    pub bound: f64,
+    /// Whether `|scale − bound| ≤ tol·scale` (false: a budget ran out or a solve stalled; the
+    /// interval is still valid).
+    pub certified: bool,
+    /// The worst direction or vertex.
+    pub worst: TaskWorst<D>,
+}
+
+/// `T` must be finite, of shape `D × k` with `1 ≤ k ≤ D`, and of full column rank.
+fn check_ellipsoid<const D: usize>(t: &DMatrix<f64>) -> Result<()> {
+    let k = t.ncols();
+    if t.nrows() != D || k == 0 || k > D {
+        return Err(GraspqError::Shape {
+            item: "ellipsoid".into(),
+            expected: format!("({D}, k) with 1 <= k <= {D}"),
+            got: format!("({}, {})", t.nrows(), k),
+        });
+    }
+    // row-major index, as the caller wrote the matrix
+    for r in 0..D {
+        for c in 0..k {
+            let x = t[(r, c)];
+            if !x.is_finite() {
+                return Err(GraspqError::NonFinite {
+                    item: "ellipsoid".into(),
+                    index: r * k + c,
+                    value: x,
+                });
+            }
+        }
+    }
+    let sv = t.clone().svd(false, false).singular_values;
+    let (lo, hi) = sv.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| {
+        (lo.min(s), hi.max(s))
+    });
+    if hi <= 0.0 || lo <= 1e-12 * hi {
+        return Err(GraspqError::Degenerate {
+            item: "ellipsoid".into(),
+            reason: format!(
+                "T must have full column rank {k}: its singular values range from {lo:e} to {hi:e}"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The columns `T⁻¹ a_i, T⁻¹ b_i, …` of the linear image `T⁻¹ W` (`T` square, invertible).
+fn image<const D: usize>(
+    cols: &[ContactColumns<D>],
+    tinv: &DMatrix<f64>,
+) -> Vec<ContactColumns<D>> {
+    let map = |v: &[f64; D]| -> [f64; D] {
+        std::array::from_fn(|r| (0..D).map(|c| tinv[(r, c)] * v[c]).sum())
+    };
+    cols.iter()
+        .map(|c| ContactColumns {
+            a: map(&c.a),
+            b: map(&c.b),
+            c: map(&c.c),
+            s: map(&c.s),
+            model: c.model,
+        })
+        .collect()
+}
+
+/// The ellipsoid scale on physical columns (module docs).
+fn ellipsoid_scale<const D: usize>(
+    cols: &[ContactColumns<D>],
+    t: &DMatrix<f64>,
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Result<TaskScale<D>> {
+    opts.validate()?;
+    check_ellipsoid::<D>(t)?;
+    if t.ncols() < D {
+        return section_radius(cols, t, criterion, opts);
+    }
+    let tinv = t
+        .clone()
+        .try_inverse()
+        .ok_or_else(|| GraspqError::Degenerate {
+            item: "ellipsoid".into(),
+            reason: "T is not invertible".into(),
+        })?;
+    let r = distance_of_linear_image(&image(cols, &tinv), criterion, opts);
+    // W's support along ν = T⁻ᵀ y, y = −u*, is reached by S at T y
+    let y = -r.u;
+    let worst = SVector::<f64, D>::from_fn(|i, _| (0..D).map(|j| t[(i, j)] * y[j]).sum());
+    let scale = (-r.d).max(0.0);
+    let bound = (-r.bound).max(0.0);
+    Ok(TaskScale {
+        scale,
+        bound,
+        certified: r.certified,
+        worst: TaskWorst::Direction(worst),
+    })
+}
+
+/// `λ = min_k t(w_k)` from the rays (module docs); `ray(w)` returns `(t, gap, solved)`.
+#[allow(dead_code)] // TEMP
+fn polytope_scale<const D: usize>(
+    wrenches: &[[f64; D]],
+    tol: f64,
+    mut ray: impl FnMut(&[f64; D]) -> Result<(f64, f64, bool)>,
+) -> Result<TaskScale<D>> {
+    if wrenches.is_empty() {
+        return Err(GraspqError::Empty {
+            item: "wrenches".into(),
+            min: 1,
+        });
+    }
+    for (k, w) in wrenches.iter().enumerate() {
+        if let Some(j) = w.iter().position(|x| !x.is_finite()) {
+            return Err(GraspqError::NonFinite {
+                item: format!("wrenches[{k}]"),
+                index: j,
+                value: w[j],
+            });
+        }
+    }
+    let mut best: Option<(f64, f64, usize)> = None;
+    let mut all_solved = true;
+    for (k, w) in wrenches.iter().enumerate() {
+        // the zero wrench lies in every W (f = 0 is admissible): it limits nothing
+        if w.iter().all(|&x| x == 0.0) {
+            continue;
+        }
+        let (t, gap, solved) = ray(w)?;
+        all_solved &= solved;
+        let upper = t + gap.max(0.0);
+        best = Some(match best {
+            Some((s, b, i)) if s <= t => (s, b.min(upper), i),
+            Some((_, b, _)) => (t, b.min(upper), k),
+            None => (t, upper, k),
+        });
+    }
+    let Some((scale, bound, worst)) = best else {
+        return Err(GraspqError::Degenerate {
+            item: "wrenches".into(),
+            reason: format!(
+                "all {} wrenches are zero: the task set is the origin",
+                wrenches.len()
+            ),
+        });
+    };
+    Ok(TaskScale {
+        scale,
+        bound,
+        certified: all_solved && bound - scale <= tol * scale.abs(),
+        worst: TaskWorst::Wrench(worst),
+    })
+}
+
+impl SpatialGrasp {
+    /// The largest `λ` with `λ·{T v : ‖v‖ ≤ 1} ⊂ W` (module docs), `T` of shape `6 × k`, wrenches
+    /// `(F, T)` with torques about `about` (default the origin).
+    pub fn task_scale_ellipsoid(
+        &self,
+        t: &DMatrix<f64>,
+        about: Option<Vector3<f64>>,
+        criterion: Criterion,
+        opts: &DistanceOptions,
+    ) -> Result<TaskScale<6>> {
+        let cols = self.physical_columns(&about.unwrap_or_else(Vector3::zeros))?;
+        ellipsoid_scale(&cols, t, criterion, opts)
+    }
+
+    #[cfg(any())] // TEMP until forces lands
+    /// The largest `λ` with `λ·conv{w_k} ⊂ W`: `min_k t(w_k)` over the rays (module docs).
+    pub fn task_scale_wrenches(
+        &self,
+        wrenches: &[[f64; 6]],
+        about: Option<Vector3<f64>>,
+        criterion: Criterion,
+        opts: &DistanceOptions,
+    ) -> Result<TaskScale<6>> {
+        opts.validate()?;
+        polytope_scale(wrenches, opts.tol, |w| {
+            let r = self.ray(w, about, criterion)?;
+            Ok((r.t, r.gap, r.solved))
+        })
+    }
+}
+
+impl PlanarGrasp {
+    /// Planar [`SpatialGrasp::task_scale_ellipsoid`]: `T` of shape `3 × k`, wrenches
+    /// `(f_x, f_y, τ)`.
+    pub fn task_scale_ellipsoid(
+        &self,
+        t: &DMatrix<f64>,
+        about: Option<Vector2<f64>>,
+        criterion: Criterion,
+        opts: &DistanceOptions,
+    ) -> Result<TaskScale<3>> {
+        let cols = self.physical_columns(&about.unwrap_or_else(Vector2::zeros))?;
+        ellipsoid_scale(&cols, t, criterion, opts)
+    }
+
+    #[cfg(any())] // TEMP until forces lands
+    /// Planar [`SpatialGrasp::task_scale_wrenches`].
+    pub fn task_scale_wrenches(
+        &self,
+        wrenches: &[[f64; 3]],
+        about: Option<Vector2<f64>>,
+        criterion: Criterion,
+        opts: &DistanceOptions,
+    ) -> Result<TaskScale<3>> {
+        opts.validate()?;
+        polytope_scale(wrenches, opts.tol, |w| {
+            let r = self.ray(w, about, criterion)?;
+            Ok((r.t, r.gap, r.solved))
+        })
+    }
+}
