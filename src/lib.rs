@@ -20,5 +20,9 @@ struct StiffnessDocDoctests;
 struct WrenchDocDoctests;
 
 #[cfg(doctest)]
+#[doc = include_str!("../docs/task.md")]
+struct TaskDocDoctests;
+
+#[cfg(doctest)]
 #[doc = include_str!("../docs/fixtures.md")]
 struct FixturesDocDoctests;

@@ -185,33 +185,28 @@ fn a_section_is_the_limit_of_thin_full_ellipsoids() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
     let opts = DistanceOptions::default();
     let mut checked = 0;
-    for case in 0..6 {
-        let cs = contacts(&mut rng, 5, 1 + case % 3);
+    for case in 0..8 {
+        let cs = contacts(&mut rng, 5, case % 4);
         let g = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap();
         let k = 2 + case % 3;
+        let crit = [Criterion::W1, Criterion::WM][case % 2];
         let basis = DMatrix::from_fn(6, 6, |_, _| rng.random::<f64>() - 0.5)
             .qr()
             .q();
         let t = basis.columns(0, k).into_owned();
-        let sec = g
-            .task_scale_ellipsoid(&t, None, Criterion::W1, &opts)
-            .unwrap();
+        let sec = g.task_scale_ellipsoid(&t, None, crit, &opts).unwrap();
         let mut thin = basis.clone();
         for j in k..6 {
             thin.column_mut(j).scale_mut(1e-2);
         }
-        let full = g
-            .task_scale_ellipsoid(&thin, None, Criterion::W1, &opts)
-            .unwrap();
-        let ball = g
-            .task_scale_ellipsoid(&basis, None, Criterion::W1, &opts)
-            .unwrap();
+        let full = g.task_scale_ellipsoid(&thin, None, crit, &opts).unwrap();
+        let ball = g.task_scale_ellipsoid(&basis, None, crit, &opts).unwrap();
         assert!(
             sec.certified && full.certified && ball.certified,
             "{case}: {sec:?}"
         );
         if full.scale == 0.0 {
-            assert!(sec.scale <= 1e-12, "{case}: {sec:?}");
+            // not force closure: a section may still hold a disc (the rod below), no law here
             continue;
         }
         checked += 1;

@@ -14,6 +14,7 @@ mod run;
 mod score;
 mod search;
 mod stiffness;
+mod task;
 mod wrench;
 
 /// The native module `graspq._graspq`, re-exported by `graspq/__init__.py`.
@@ -27,6 +28,7 @@ fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     score::register(m)?;
     search::register(m)?;
     stiffness::register(m)?;
+    task::register(m)?;
     wrench::register(m)?;
     Ok(())
 }
