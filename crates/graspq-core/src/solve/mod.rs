@@ -1,4 +1,5 @@
 //! Small conic problems behind plain functions: the only module that imports clarabel.
+pub(crate) mod contact_forces;
 pub mod enclosing;
 
 pub use enclosing::{EnclosingOutcome, min_enclosing_radius_in_polygon};

@@ -8,6 +8,7 @@
 //!   the inner polytope `inscribed_radius` from an `initial_simplex`, the KKT Newton polish
 //!   `active_set`, the `coaxial` slice; see `docs/design.md`).
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
+//! * [`forces`] — ray shooting `t(w)` and the least contact forces balancing a load (SOCPs).
 //! * [`names`] — the names of contact kinds, criteria and cones (`FromStr`/`Display`).
 //! * [`zq_cuboid`] — ZQ Example 1's cuboid grasp.
 //!
@@ -36,6 +37,7 @@ pub mod classic;
 mod coaxial;
 pub mod contact;
 pub mod distance;
+pub mod forces;
 pub mod grasp;
 pub mod grasp_matrix;
 mod initial_simplex;
@@ -56,6 +58,7 @@ pub use batch::BatchContact;
 pub use batch::{BatchSpec, check_threads, distance_batch, distance_batch_with};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
+pub use forces::{ContactForces, ForceObjective, Ray};
 pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
