@@ -238,13 +238,8 @@ fn contact_model<const D: usize>(
 
 /// Solves the model with objective `q`; `Err(status)` on a solver that could not even start.
 fn run(m: &Model, q: &[f64]) -> Option<(Vec<f64>, f64, f64, SolverStatus)> {
-    let a = CscMatrix::new_from_triplets(
-        m.b.len(),
-        m.n,
-        m.ri.clone(),
-        m.ci.clone(),
-        m.vals.clone(),
-    );
+    let a =
+        CscMatrix::new_from_triplets(m.b.len(), m.n, m.ri.clone(), m.ci.clone(), m.vals.clone());
     let p = CscMatrix::zeros((m.n, m.n));
     let settings = DefaultSettings {
         verbose: false,
@@ -521,8 +516,14 @@ mod tests {
     fn balance_is_feasible_along_the_axis_and_infeasible_across() {
         let cols = pinch();
         let b = balance(&cols, 2, &[-3.0, 0.0, 0.0], BalanceObjective::Sum);
-        assert!(b.solved && !b.infeasible && (b.value - 3.0).abs() < 1e-8, "{b:?}");
+        assert!(
+            b.solved && !b.infeasible && (b.value - 3.0).abs() < 1e-8,
+            "{b:?}"
+        );
         let b = balance(&cols, 2, &[0.0, 1.0, 0.0], BalanceObjective::Max);
-        assert!(b.infeasible && b.value == f64::INFINITY && b.gap == 0.0, "{b:?}");
+        assert!(
+            b.infeasible && b.value == f64::INFINITY && b.gap == 0.0,
+            "{b:?}"
+        );
     }
 }
