@@ -357,6 +357,24 @@ pub(crate) fn ray<const D: usize>(
             infeasible: false,
         };
     };
+    let certificate = matches!(
+        status,
+        SolverStatus::PrimalInfeasible
+            | SolverStatus::AlmostPrimalInfeasible
+            | SolverStatus::DualInfeasible
+            | SolverStatus::AlmostDualInfeasible
+    );
+    if certificate || x.iter().any(|v| !v.is_finite()) {
+        // x = 0, t = 0 is always feasible and t is bounded: a certificate here, or a NaN, is
+        // numerical trouble, not an answer
+        return ConicAnswer {
+            value: 0.0,
+            gap: f64::INFINITY,
+            loads: zeros,
+            solved: false,
+            infeasible: false,
+        };
+    }
     let ts = x[t];
     let gap = interval(p, d) / nu;
     if !ts.is_finite() || ts <= ZERO_T {
@@ -452,7 +470,16 @@ pub(crate) fn balance<const D: usize>(
                 infeasible: true,
             };
         }
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+        // the objective is bounded below by 0: a dual-infeasibility certificate is trouble
+        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+            return ConicAnswer {
+                value: f64::INFINITY,
+                gap: f64::INFINITY,
+                loads: zeros,
+                solved: false,
+                infeasible: false,
+            };
+        }
         _ if x.iter().all(|v| v.is_finite()) => {}
         _ => {
             return ConicAnswer {

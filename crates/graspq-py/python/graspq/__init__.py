@@ -7,7 +7,8 @@ itself a :class:`ValueError`, and carries the message of the Rust core.
   :func:`hertz_stiffness`, :func:`three_finger_stiffness`, :func:`transform_stiffness`,
   :func:`principal_stiffness`, :func:`stiffness_quality`, :func:`max_deflection`.
 * Wrench-space distances (Zheng & Qian 2009): :class:`Contact`, :class:`Grasp`,
-  :class:`Distance`, :func:`distance_batch`.
+  :class:`Distance`, :func:`distance_batch`; ray shooting and least contact forces
+  (:meth:`Grasp.ray`, :meth:`Grasp.contact_forces`, :class:`Ray`, :class:`ContactForces`).
 * Optimal fixtures of polygons (LBR section V): :func:`optimal_fixture`.
 * Objects, scoring and search: :class:`Mesh`, the primitives :class:`Sphere`,
   :class:`Ellipsoid`, :class:`Cylinder`, :class:`Box`; :func:`score`, :func:`score_batch`,
@@ -18,6 +19,7 @@ from ._graspq import (
     ERROR_CLASSES,
     Box,
     Contact,
+    ContactForces,
     Cylinder,
     DegenerateError,
     Distance,
@@ -38,6 +40,7 @@ from ._graspq import (
     ParseError,
     Primitive,
     PrincipalStiffness,
+    Ray,
     ResourceLimitError,
     Score,
     ScoreBatch,
@@ -66,6 +69,7 @@ from ._graspq import (
 __all__ = [
     "Box",
     "Contact",
+    "ContactForces",
     "Cylinder",
     "DegenerateError",
     "Distance",
@@ -87,6 +91,7 @@ __all__ = [
     "ParseError",
     "Primitive",
     "PrincipalStiffness",
+    "Ray",
     "ResourceLimitError",
     "Score",
     "ScoreBatch",
