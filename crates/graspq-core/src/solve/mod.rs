@@ -1,4 +1,5 @@
 //! Small conic problems behind plain functions: the only module that imports clarabel.
+pub(crate) mod contact_forces;
 pub mod enclosing;
 pub mod section_support;
 
