@@ -304,3 +304,106 @@ fn bad_ellipsoids_are_refused_by_name() {
         "{e}"
     );
 }
+
+/// The cross-polytope `conv{±e_i}` lies inside the unit ball and holds the ball of radius
+/// `1/√6`: its scale is between the two ellipsoids' (the polytope scale is at most that of
+/// any ellipsoid inside it, and at least that of any ellipsoid holding it).
+#[test]
+fn a_polytope_scale_lies_between_its_inscribed_and_circumscribed_balls() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(19);
+    let mut checked = 0;
+    for case in 0..8 {
+        let g =
+            SpatialGrasp::new(contacts(&mut rng, 5, 1 + case % 3), TorqueFrame::Invariant).unwrap();
+        let crit = [Criterion::W1, Criterion::WM][case % 2];
+        let mut ws = Vec::new();
+        for i in 0..6 {
+            for s in [1.0, -1.0] {
+                let mut w = [0.0; 6];
+                w[i] = s;
+                ws.push(w);
+            }
+        }
+        let o = DistanceOptions::default();
+        let poly = g.task_scale_wrenches(&ws, None, crit, &o).unwrap();
+        let ball = g
+            .task_scale_ellipsoid(&DMatrix::identity(6, 6), None, crit, &o)
+            .unwrap();
+        if ball.scale == 0.0 {
+            continue;
+        }
+        checked += 1;
+        assert!(poly.certified && poly.bound >= poly.scale, "{poly:?}");
+        assert!(
+            poly.scale >= ball.bound * (1.0 - 1e-7),
+            "{case}: {poly:?} {ball:?}"
+        );
+        assert!(
+            poly.scale <= 6f64.sqrt() * ball.scale * (1.0 + 1e-7),
+            "{case}"
+        );
+        let TaskWorst::Wrench(k) = poly.worst else {
+            panic!("{poly:?}")
+        };
+        let t = g.ray(&ws[k], None, crit).unwrap().t;
+        assert!((t - poly.scale).abs() <= 1e-9 * t, "{case}: {t} {poly:?}");
+    }
+    assert!(checked >= 4, "{checked}");
+}
+
+#[test]
+fn the_rod_holds_the_square_of_forces_across_it_up_to_mu() {
+    let mu = 0.4;
+    let cs = vec![
+        SpatialContact::pcwf(
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(-1.0, 0.0, 0.0),
+            mu,
+        )
+        .unwrap(),
+        SpatialContact::pcwf(
+            Vector3::new(-1.0, 0.0, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+            mu,
+        )
+        .unwrap(),
+    ];
+    let g = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap();
+    let f = |y: f64, z: f64| [0.0, y, z, 0.0, 0.0, 0.0];
+    let ws = [
+        f(1.0, 0.0),
+        f(-1.0, 0.0),
+        f(0.0, 1.0),
+        f(0.0, -1.0),
+        [0.0; 6],
+    ];
+    let o = DistanceOptions::default();
+    let s = g.task_scale_wrenches(&ws, None, Criterion::W1, &o).unwrap();
+    assert!((s.scale - mu).abs() <= 1e-7 * mu && s.certified, "{s:?}");
+    // a twist about the rod is beyond it: λ = 0
+    let mut twist = ws.to_vec();
+    twist.push([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    let s = g
+        .task_scale_wrenches(&twist, None, Criterion::W1, &o)
+        .unwrap();
+    assert!(
+        s.scale.abs() <= 1e-9 && s.worst == TaskWorst::Wrench(5),
+        "{s:?}"
+    );
+    // errors: empty, NaN, all zero
+    assert!(matches!(
+        g.task_scale_wrenches(&[], None, Criterion::W1, &o),
+        Err(GraspqError::Empty { .. })
+    ));
+    let e = g
+        .task_scale_wrenches(&[f(1.0, f64::NAN)], None, Criterion::W1, &o)
+        .unwrap_err();
+    assert!(
+        matches!(e, GraspqError::NonFinite { ref item, index: 2, .. } if item == "wrenches[0]"),
+        "{e}"
+    );
+    assert!(matches!(
+        g.task_scale_wrenches(&[[0.0; 6]], None, Criterion::W1, &o),
+        Err(GraspqError::Degenerate { .. })
+    ));
+}

@@ -138,7 +138,6 @@ fn ellipsoid_scale<const D: usize>(
 }
 
 /// `λ = min_k t(w_k)` from the rays (module docs); `ray(w)` returns `(t, gap, solved)`.
-#[allow(dead_code)] // TEMP
 fn polytope_scale<const D: usize>(
     wrenches: &[[f64; D]],
     tol: f64,
@@ -206,7 +205,6 @@ impl SpatialGrasp {
         ellipsoid_scale(&cols, t, criterion, opts)
     }
 
-    #[cfg(any())] // TEMP until forces lands
     /// The largest `λ` with `λ·conv{w_k} ⊂ W`: `min_k t(w_k)` over the rays (module docs).
     pub fn task_scale_wrenches(
         &self,
@@ -237,7 +235,6 @@ impl PlanarGrasp {
         ellipsoid_scale(&cols, t, criterion, opts)
     }
 
-    #[cfg(any())] // TEMP until forces lands
     /// Planar [`SpatialGrasp::task_scale_wrenches`].
     pub fn task_scale_wrenches(
         &self,
