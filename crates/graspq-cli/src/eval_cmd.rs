@@ -2,6 +2,7 @@
 //! and the classic grasp-matrix metrics of one grasp described in JSON: a [`GraspDoc`] of the
 //! core's one schema ([`graspq_core::schema`]).
 use crate::error::{Context, Result, read_json};
+use crate::eval_measures::measures;
 use graspq_core::schema::{AnyGrasp, GraspDoc};
 use graspq_core::wrench as w;
 use std::path::PathBuf;
@@ -20,6 +21,9 @@ pub struct Args {
     /// same `d`, with a certificate of width tol.
     #[arg(long, default_value_t = w::DistanceOptions::default().tol)]
     pub tol: f64,
+    /// Load measures: rays, contact forces, task wrench sets.
+    #[command(flatten)]
+    pub loads: crate::eval_measures::LoadArgs,
 }
 
 #[derive(serde::Serialize)]
@@ -45,13 +49,14 @@ pub fn run(args: Args) -> Result<()> {
     let criteria = doc.criteria().context(&origin)?;
     let cones = doc.cones().context(&origin)?;
     let classic = doc.is_classic();
-    let (rows, metrics, r, r0, planar) = match doc.grasp().context(&origin)? {
+    let (rows, metrics, r, r0, planar, loads) = match doc.grasp().context(&origin)? {
         AnyGrasp::Spatial(g) => (
             distance_rows(&criteria, &cones, &base, |c, o| g.distance_with(c, o)),
             g.classic_metrics(),
             g.length_scale(),
             g.torque_origin().as_slice().to_vec(),
             false,
+            measures(&g, &args.loads, &criteria, &base)?,
         ),
         AnyGrasp::Planar(g) => (
             distance_rows(&criteria, &cones, &base, |c, o| g.distance_with(c, o)),
@@ -59,10 +64,11 @@ pub fn run(args: Args) -> Result<()> {
             g.length_scale(),
             g.torque_origin().as_slice().to_vec(),
             true,
+            measures(&g, &args.loads, &criteria, &base)?,
         ),
     };
     if args.json {
-        let out = serde_json::json!({
+        let mut out = serde_json::json!({
             "planar": planar,
             "form": if classic { "classic" } else { "invariant" },
             "length_scale": r,
@@ -73,6 +79,9 @@ pub fn run(args: Args) -> Result<()> {
             "isotropy": metrics.isotropy,
             "ellipsoid_volume": metrics.ellipsoid_volume,
         });
+        for (k, v) in loads.json {
+            out[k] = v;
+        }
         outln!(
             "{}",
             serde_json::to_string_pretty(&out).expect("JSON values serialise")
@@ -111,6 +120,9 @@ pub fn run(args: Args) -> Result<()> {
             metrics.isotropy,
             metrics.ellipsoid_volume
         );
+        for line in &loads.lines {
+            outln!("{line}");
+        }
     }
     Ok(())
 }

@@ -15,6 +15,7 @@ mod bench_symmetric;
 mod demo;
 mod error;
 mod eval_cmd;
+mod eval_measures;
 mod fixture_cmd;
 mod mesh_cmd;
 mod stiffness_cmd;

@@ -386,3 +386,119 @@ fn eval_reads_the_one_contact_schema() {
         "{err}"
     );
 }
+
+#[test]
+fn eval_wrench_rays_and_least_forces_tie_out() {
+    let run = |w: &str| {
+        json(
+            graspq()
+                .arg("eval")
+                .arg(example("grasp_cuboid.json"))
+                .arg("--json")
+                .arg(format!("--wrench={w}")),
+        )
+    };
+    let (up, down) = (run("0,0,9.81,0,0,0"), run("0,0,-9.81,0,0,0"));
+    let t_up = up["rays"][0]["t"].as_f64().unwrap();
+    assert_eq!(up["rays"][0]["criterion"], "w1");
+    // the least Σ f_n holding the load −(−w) = w is 1/t(w)
+    let sum = down["contact_forces"]["value"].as_f64().unwrap();
+    assert!((sum * t_up - 1.0).abs() < 1e-7, "{sum} {t_up}");
+    let forces = down["contact_forces"]["forces"].as_array().unwrap();
+    assert_eq!(forces.len(), 4);
+    let fz: f64 = forces.iter().map(|f| f[2].as_f64().unwrap()).sum();
+    assert!((fz - 9.81).abs() < 1e-6, "{fz}");
+    // max objective and a table
+    let s = ok(graspq()
+        .arg("eval")
+        .arg(example("grasp_cuboid.json"))
+        .args(["--wrench=1,0,0,0,0,0", "--objective", "max"]));
+    assert!(
+        s.contains("ray along the wrench, w1: t =") && s.contains("max of f_n"),
+        "{s}"
+    );
+    // wrong length, bad objective
+    let err = fails(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_planar.json"))
+            .arg("--wrench=1,0,0,0,0,0"),
+    );
+    assert!(err.contains("--wrench needs 3"), "{err}");
+    let err = fails(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .args(["--wrench=1,0,0,0,0,0", "--objective", "mean"]),
+    );
+    assert!(err.contains("--objective") && err.contains("mean"), "{err}");
+}
+
+#[test]
+fn eval_task_ellipsoid_and_polytope() {
+    let dir = scratch("task");
+    let ell = dir.join("ell.json");
+    // forces in the plane of the long facets' normals and the axis: a section of W
+    std::fs::write(
+        &ell,
+        r#"{"ellipsoid": [[1,0],[0,1],[0,0],[0,0],[0,0],[0,0]]}"#,
+    )
+    .unwrap();
+    let v = json(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .arg("--json")
+            .arg("--task")
+            .arg(&ell),
+    );
+    let row = &v["task"][0];
+    assert_eq!(row["criterion"], "w1");
+    let (scale, bound) = (
+        row["scale"].as_f64().unwrap(),
+        row["bound"].as_f64().unwrap(),
+    );
+    assert!(
+        row["certified"].as_bool().unwrap() && bound <= scale && scale > 0.0,
+        "{row}"
+    );
+    assert_eq!(row["worst"]["direction"].as_array().unwrap().len(), 6);
+    // the square of the same four forces, as a polytope, is inside the disc: at least as large
+    let poly = dir.join("poly.json");
+    std::fs::write(
+        &poly,
+        r#"{"wrenches": [[1,0,0,0,0,0],[-1,0,0,0,0,0],[0,1,0,0,0,0],[0,-1,0,0,0,0]]}"#,
+    )
+    .unwrap();
+    let v = json(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .arg("--json")
+            .arg("--task")
+            .arg(&poly),
+    );
+    let p = v["task"][0]["scale"].as_f64().unwrap();
+    assert!(p >= bound * (1.0 - 1e-9), "{p} {bound}");
+    assert!(v["task"][0]["worst"]["wrench"].as_u64().unwrap() < 4);
+    // both or neither given
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, r#"{"ellipsoid": [[1]], "wrenches": [[1,0,0,0,0,0]]}"#).unwrap();
+    let err = fails(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .arg("--task")
+            .arg(&bad),
+    );
+    assert!(err.contains("exactly one"), "{err}");
+    std::fs::write(&bad, r#"{"ellipsoid": [[1,0],[0,1],[0,0]]}"#).unwrap();
+    let err = fails(
+        graspq()
+            .arg("eval")
+            .arg(example("grasp_cuboid.json"))
+            .arg("--task")
+            .arg(&bad),
+    );
+    assert!(err.contains("ellipsoid") && err.contains("(6, k)"), "{err}");
+}

@@ -8,7 +8,8 @@ itself a :class:`ValueError`, and carries the message of the Rust core.
   :func:`principal_stiffness`, :func:`stiffness_quality`, :func:`max_deflection`.
 * Wrench-space distances (Zheng & Qian 2009): :class:`Contact`, :class:`Grasp`,
   :class:`Distance`, :func:`distance_batch`; ray shooting and least contact forces
-  (:meth:`Grasp.ray`, :meth:`Grasp.contact_forces`, :class:`Ray`, :class:`ContactForces`).
+  (:meth:`Grasp.ray`, :meth:`Grasp.contact_forces`, :class:`Ray`, :class:`ContactForces`),
+  task wrench sets (:meth:`Grasp.task_scale`, :class:`TaskScale`).
 * Optimal fixtures of polygons (LBR section V): :func:`optimal_fixture`.
 * Objects, scoring and search: :class:`Mesh`, the primitives :class:`Sphere`,
   :class:`Ellipsoid`, :class:`Cylinder`, :class:`Box`; :func:`score`, :func:`score_batch`,
@@ -48,6 +49,7 @@ from ._graspq import (
     ShapeError,
     Sphere,
     StiffnessQuality,
+    TaskScale,
     Trial,
     UnknownNameError,
     __version__,
@@ -99,6 +101,7 @@ __all__ = [
     "ShapeError",
     "Sphere",
     "StiffnessQuality",
+    "TaskScale",
     "Trial",
     "UnknownNameError",
     "__version__",

@@ -267,6 +267,26 @@ class Grasp:
         about: Optional[_ArrayLike] = None,
         objective: Literal["sum", "max"] = "sum",
     ) -> ContactForces: ...
+    def task_scale(
+        self,
+        *,
+        ellipsoid: Optional[_ArrayLike] = None,
+        wrenches: Optional[_ArrayLike] = None,
+        about: Optional[_ArrayLike] = None,
+        criterion: _Criterion = "w1",
+        tol: Optional[float] = None,
+    ) -> TaskScale: ...
+
+@final
+class TaskScale:
+    @property
+    def scale(self) -> float: ...
+    @property
+    def bound(self) -> float: ...
+    @property
+    def certified(self) -> bool: ...
+    @property
+    def worst(self) -> Union[_NDArrayF, int]: ...
 
 @final
 class Ray:
