@@ -36,7 +36,12 @@ impl PyRay {
     /// World-frame contact forces, shape `(m, 3)` (planar `(m, 2)`).
     #[getter]
     fn forces<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py_, self.forces.len() / self.dim, self.dim, self.forces.clone())
+        matrix(
+            py_,
+            self.forces.len() / self.dim,
+            self.dim,
+            self.forces.clone(),
+        )
     }
 
     /// Spin moments about the normals, shape `(m,)` (zero for hard contacts).
@@ -78,7 +83,12 @@ impl PyContactForces {
     /// World-frame contact forces, shape `(m, 3)` (planar `(m, 2)`; zeros if infeasible).
     #[getter]
     fn forces<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py_, self.forces.len() / self.dim, self.dim, self.forces.clone())
+        matrix(
+            py_,
+            self.forces.len() / self.dim,
+            self.dim,
+            self.forces.clone(),
+        )
     }
 
     /// Spin moments about the normals, shape `(m,)`.

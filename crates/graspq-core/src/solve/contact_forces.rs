@@ -198,9 +198,8 @@ fn contact_model<const D: usize>(
         let mut e = Vec::new();
         for (c, lay) in cols.iter().zip(&layouts) {
             e.push((lay.start, c.a[r] * unit));
-            let tang = [&c.b, &c.c];
-            for k in 0..lay.tangents {
-                e.push((lay.start + 1 + k, tang[k][r] * lay.mu * unit));
+            for (k, col) in [&c.b, &c.c].into_iter().take(lay.tangents).enumerate() {
+                e.push((lay.start + 1 + k, col[r] * lay.mu * unit));
             }
             if lay.spin {
                 e.push((lay.start + 1 + lay.tangents, c.s[r] * lay.mu_s * unit));
@@ -325,11 +324,11 @@ pub(crate) fn ray<const D: usize>(
     let (ws, nu) = scaled_wrench(w, force_rows, l);
     let (mut m, layouts) = contact_model(cols, force_rows, l, 1);
     let t = m.n - 1;
-    for r in 0..D {
-        if ws[r] != 0.0 {
+    for (r, &v) in ws.iter().enumerate() {
+        if v != 0.0 {
             m.ri.push(r);
             m.ci.push(t);
-            m.vals.push(-ws[r]);
+            m.vals.push(-v);
         }
     }
     match bound {
