@@ -12,6 +12,7 @@ __version__: str
 __all__ = [
     "Box",
     "Contact",
+    "ContactForces",
     "Cylinder",
     "DegenerateError",
     "Distance",
@@ -33,6 +34,7 @@ __all__ = [
     "ParseError",
     "Primitive",
     "PrincipalStiffness",
+    "Ray",
     "ResourceLimitError",
     "Score",
     "ScoreBatch",
