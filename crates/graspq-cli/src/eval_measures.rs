@@ -66,13 +66,13 @@ pub trait LoadGrasp<const D: usize, const N: usize> {
         about: Option<SVector<f64, N>>,
         c: w::Criterion,
     ) -> graspq_core::Result<(f64, f64, bool)>;
-    /// The least forces balancing `w` as `(feasible, value, gap, forces)`.
+    /// The least forces balancing `w`, each force as a list.
     fn balance_of(
         &self,
         w: &[f64; D],
         about: Option<SVector<f64, N>>,
         o: w::ForceObjective,
-    ) -> graspq_core::Result<(bool, f64, f64, Vec<Vec<f64>>, Vec<f64>)>;
+    ) -> graspq_core::Result<w::ContactForces<Vec<f64>>>;
     /// The scale of an ellipsoid.
     fn ellipsoid_of(
         &self,
@@ -108,10 +108,16 @@ macro_rules! load_grasp {
                 w: &[f64; $d],
                 about: Option<SVector<f64, $n>>,
                 o: w::ForceObjective,
-            ) -> graspq_core::Result<(bool, f64, f64, Vec<Vec<f64>>, Vec<f64>)> {
+            ) -> graspq_core::Result<w::ContactForces<Vec<f64>>> {
                 let r = self.contact_forces(w, about, o)?;
-                let forces = r.forces.iter().map(|f| f.as_slice().to_vec()).collect();
-                Ok((r.feasible, r.value, r.gap, forces, r.spins))
+                Ok(w::ContactForces {
+                    forces: r.forces.iter().map(|f| f.as_slice().to_vec()).collect(),
+                    feasible: r.feasible,
+                    value: r.value,
+                    spins: r.spins,
+                    gap: r.gap,
+                    solved: r.solved,
+                })
             }
             fn ellipsoid_of(
                 &self,
@@ -164,8 +170,14 @@ pub fn measures<const D: usize, const N: usize>(
             ));
             rays.push(json!({"criterion": c.to_string(), "t": t, "gap": gap, "solved": solved}));
         }
-        let (feasible, value, gap, forces, spins) =
-            g.balance_of(&wv, about, objective).flag("--wrench")?;
+        let w::ContactForces {
+            feasible,
+            value,
+            gap,
+            forces,
+            spins,
+            ..
+        } = g.balance_of(&wv, about, objective).flag("--wrench")?;
         rep.lines.push(if feasible {
             format!("least contact forces holding the wrench: {objective} of f_n = {value:.8} (gap {gap:.1e})")
         } else {

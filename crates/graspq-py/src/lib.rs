@@ -2,6 +2,9 @@
 //!
 //! Thin by design: argument conversion (numpy row-major ↔ nalgebra column-major, explicitly),
 //! error mapping ([`errors`]) and GIL release around batch calls. No mathematics lives here.
+// pyo3's `multiple-pymethods` registers each #[pymethods] block through the `inventory` crate,
+// whose macro tests `cfg(target_os = "qnx")`, a value this toolchain does not know.
+#![allow(unexpected_cfgs)]
 use pyo3::prelude::*;
 
 mod convert;

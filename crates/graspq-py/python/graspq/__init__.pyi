@@ -42,6 +42,7 @@ __all__ = [
     "ShapeError",
     "Sphere",
     "StiffnessQuality",
+    "TaskScale",
     "Trial",
     "UnknownNameError",
     "__version__",
