@@ -88,7 +88,7 @@ pub(crate) struct ConicAnswer {
 
 /// The variables of one contact: where they start, and how many tangential and spin variables.
 #[derive(Debug, Clone, Copy)]
-struct Layout {
+pub(super) struct Layout {
     start: usize,
     tangents: usize,
     spin: bool,
@@ -106,7 +106,7 @@ impl Layout {
 }
 
 /// Nearest power of two of a positive finite number (1 otherwise).
-fn pow2(x: f64) -> f64 {
+pub(super) fn pow2(x: f64) -> f64 {
     if x > 0.0 && x.is_finite() {
         2f64.powi(x.log2().round() as i32)
     } else {
@@ -119,13 +119,13 @@ fn norm(v: &[f64]) -> f64 {
 }
 
 /// The sparse model `A x + s = b`, `s ∈ K`, built row by row.
-struct Model {
-    n: usize,
-    ri: Vec<usize>,
-    ci: Vec<usize>,
-    vals: Vec<f64>,
-    b: Vec<f64>,
-    cones: Vec<SupportedConeT<f64>>,
+pub(super) struct Model {
+    pub(super) n: usize,
+    pub(super) ri: Vec<usize>,
+    pub(super) ci: Vec<usize>,
+    pub(super) vals: Vec<f64>,
+    pub(super) b: Vec<f64>,
+    pub(super) cones: Vec<SupportedConeT<f64>>,
 }
 
 impl Model {
@@ -139,6 +139,24 @@ impl Model {
             }
         }
         self.b.push(b);
+    }
+
+    /// The rows of `Σ f_n ≤ 1` ([`NormalBound::Sum`]) or of every `f_n ≤ 1`
+    /// ([`NormalBound::Each`]).
+    pub(super) fn bound_normals(&mut self, layouts: &[Layout], bound: NormalBound) {
+        match bound {
+            NormalBound::Sum => {
+                let e: Vec<(usize, f64)> = layouts.iter().map(|l| (l.start, 1.0)).collect();
+                self.row(&e, 1.0);
+                self.cones.push(NonnegativeConeT(1));
+            }
+            NormalBound::Each => {
+                for lay in layouts {
+                    self.row(&[(lay.start, 1.0)], 1.0);
+                }
+                self.cones.push(NonnegativeConeT(layouts.len()));
+            }
+        }
     }
 
     /// `s = x_j` for the listed variables, in the second-order cone (or `|x_1| ≤ x_0` as two
@@ -160,7 +178,7 @@ impl Model {
 
 /// The variables and the cone rows of every contact, with the equality rows `Σ G_i x_i (+ extra)
 /// = rhs` first; torque rows (index `≥ force_rows`) divided by `l`.
-fn contact_model<const D: usize>(
+pub(super) fn contact_model<const D: usize>(
     cols: &[ContactColumns<D>],
     force_rows: usize,
     l: f64,
@@ -236,7 +254,7 @@ fn contact_model<const D: usize>(
 }
 
 /// Solves the model with objective `q`; `Err(status)` on a solver that could not even start.
-fn run(m: &Model, q: &[f64]) -> Option<(Vec<f64>, f64, f64, SolverStatus)> {
+pub(super) fn run(m: &Model, q: &[f64]) -> Option<(Vec<f64>, f64, f64, SolverStatus)> {
     let a =
         CscMatrix::new_from_triplets(m.b.len(), m.n, m.ri.clone(), m.ci.clone(), m.vals.clone());
     let p = CscMatrix::zeros((m.n, m.n));
@@ -283,7 +301,7 @@ fn load_of(x: &[f64], lay: &Layout, scale: f64) -> ContactLoad {
 }
 
 /// The largest moment arm in the torque rows of the columns (a power of two; 1 if none).
-fn arm<const D: usize>(cols: &[ContactColumns<D>], force_rows: usize) -> f64 {
+pub(super) fn arm<const D: usize>(cols: &[ContactColumns<D>], force_rows: usize) -> f64 {
     let l = cols
         .iter()
         .flat_map(|c| [&c.a, &c.b, &c.c])
@@ -331,19 +349,7 @@ pub(crate) fn ray<const D: usize>(
             m.vals.push(-v);
         }
     }
-    match bound {
-        NormalBound::Sum => {
-            let e: Vec<(usize, f64)> = layouts.iter().map(|l| (l.start, 1.0)).collect();
-            m.row(&e, 1.0);
-            m.cones.push(NonnegativeConeT(1));
-        }
-        NormalBound::Each => {
-            for lay in &layouts {
-                m.row(&[(lay.start, 1.0)], 1.0);
-            }
-            m.cones.push(NonnegativeConeT(layouts.len()));
-        }
-    }
+    m.bound_normals(&layouts, bound);
     let mut q = vec![0.0; m.n];
     q[t] = -1.0;
     let zeros = vec![ContactLoad::default(); cols.len()];

@@ -14,7 +14,7 @@ use super::inscribed_radius::{Inscribed, inscribed_radius};
 use super::support_map::SupportMap;
 use super::task_scale::{TaskScale, TaskWorst};
 use crate::error::Result;
-use crate::solve::{SectionContact, section_support};
+use crate::solve::section_support;
 use nalgebra::{DMatrix, SVector};
 use std::cell::Cell;
 
@@ -30,18 +30,9 @@ struct Section<'a, const D: usize> {
 
 impl<const K: usize, const D: usize> SupportMap<K> for Section<'_, D> {
     fn support(&self, nu: &[f64; K]) -> (f64, [f64; K]) {
-        let contacts: Vec<SectionContact<'_>> = self
-            .cols
-            .iter()
-            .map(|c| SectionContact {
-                a: &c.a,
-                b: &c.b,
-                c: &c.c,
-                s: &c.s,
-                model: c.model,
-            })
-            .collect();
-        match section_support(&contacts, &self.t, nu, self.criterion, D == 3) {
+        // force rows: 3 of 6 (spatial), 2 of 3 (planar)
+        let force_rows = if D == 6 { 3 } else { 2 };
+        match section_support(self.cols, force_rows, &self.t, nu, self.criterion) {
             Some((h, v)) => (h, std::array::from_fn(|i| v[i])),
             None => {
                 // an unanswered query: the origin is always in P, so h = 0 at x = 0 is a
