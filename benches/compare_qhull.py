@@ -141,7 +141,7 @@ def random_rows(args):
     print(f"random: {args.count} PCwF grasps per row, mu = {MU}, {args.edges}-edge cones, seed {args.seed}; "
           f"batch mean per grasp (best of {args.repeat}), one thread unless stated")
     head = (f"{'m':>3} {'FC':>7} {'qhull ms':>9} {'8-edge':>7} {'w1 ms':>8} {'vs qhull':>9} "
-            f"{'audit ms':>9} {'vs qhull':>9} {'wm/w1':>6} {'2 thr':>6} {'d moved':>8}")
+            f"{'audit ms':>9} {'vs qhull':>9} {'wm/w1':>6} {'2 thr':>6} {'d moved':>8} {'d<0? ms':>8} {'d<med? ms':>9}")
     print(head)
     rows = []
     for m in (4, 8, 16):
@@ -155,10 +155,17 @@ def random_rows(args):
         _, dma = mean_time(lambda: distances(p, n, t, "wm", threads=1, tol=AUDIT), 1)
         t2, _ = mean_time(lambda: distances(p, n, t, threads=2), args.repeat)
         moved = differs(d1, d1a) + differs(dm, dma)
-        rows.append((m, tq / tg, tq / te, tm / te, te / t2, moved))
+        # threshold queries: "is it force closure?" and "is it better than the median?"
+        tau = float(np.median(d1))
+        tz, dz = mean_time(lambda: distances(p, n, t, threads=1, threshold=0.0), args.repeat)
+        tt, dt = mean_time(lambda: distances(p, n, t, threads=1, threshold=tau), args.repeat)
+        wrong = int(np.sum((dz < 0) != (d1a < 0)) + np.sum((dt < tau) != (d1a < tau)))
+        if wrong:
+            raise SystemExit(f"threshold queries disagree with the audit values on {wrong} grasps (m = {m})")
+        rows.append((m, tq / tg, tq / te, tm / te, te / t2, moved, te / tz, te / tt))
         print(f"{m:>3} {fc:>3}/{args.count:<3} {tq / args.count * 1e3:>9.3f} {tq / tg:>6.0f}x {te / args.count * 1e3:>8.3f} "
               f"{tq / te:>8.1f}x {ta / args.count * 1e3:>9.3f} {tq / ta:>8.1f}x {tm / te:>6.2f} {te / t2:>5.2f}x "
-              f"{moved:>4}/{2 * args.count}")
+              f"{moved:>4}/{2 * args.count} {tz / args.count * 1e3:>8.3f} {tt / args.count * 1e3:>9.3f}")
     return rows
 
 
@@ -192,12 +199,15 @@ def main():
     times = np.array([tw for _, _, tw in sym])
     worst = min(sym, key=lambda r: r[1] / r[2])
     print("\nissue 14 targets (same run):")
-    print(f"  1. exact w1 >= 50x qhull (batch mean): " + ", ".join(f"m={m}: {r:.1f}x" for m, _, r, _, _, _ in rand))
+    print(f"  1. exact w1 >= 50x qhull (batch mean): " + ", ".join(f"m={m}: {r:.1f}x" for m, _, r, *_ in rand))
     print(f"  2. symmetric: every grasp >= 5x qhull: worst {worst[0]} at {worst[1] / worst[2]:.2f}x; "
           f"slowest / median = {times.max() / np.median(times):.1f} (target <= 20)")
-    print(f"  3. wm <= 3x w1: " + ", ".join(f"m={m}: {r:.2f}" for m, _, _, r, _, _ in rand))
-    print(f"  4. 8-edge >= 50x qhull: " + ", ".join(f"m={m}: {r:.0f}x" for m, r, _, _, _, _ in rand)
-          + "; two threads >= 1.8x one: " + ", ".join(f"m={m}: {r:.2f}x" for m, _, _, _, r, _ in rand))
+    print(f"  3. wm <= 3x w1: " + ", ".join(f"m={m}: {r:.2f}" for m, _, _, r, *_ in rand))
+    print(f"  4. 8-edge >= 50x qhull: " + ", ".join(f"m={m}: {r:.0f}x" for m, r, *_ in rand)
+          + "; two threads >= 1.8x one: " + ", ".join(f"m={m}: {r:.2f}x" for m, _, _, _, r, *_ in rand))
+    print("  threshold queries (w1, same decisions as the audit values): is d < 0? "
+          + ", ".join(f"m={r[0]}: {r[6]:.1f}x faster" for r in rand)
+          + "; is d < median? " + ", ".join(f"m={r[0]}: {r[7]:.1f}x" for r in rand))
     moved = sum(r[5] for r in rand)
     print(f"  default d differs from audit d by > 1e-9 rel: {moved} of {6 * args.count} random distances")
 

@@ -186,6 +186,7 @@ fn distance_options_out_of_range() {
             tol,
             max_iter,
             cone,
+            threshold: None,
         };
         let e = o.validate().unwrap_err();
         assert!(
@@ -194,4 +195,13 @@ fn distance_options_out_of_range() {
         );
         assert!(e.to_string().contains(item), "{e}");
     }
+    let o = DistanceOptions {
+        threshold: Some(f64::NAN),
+        ..Default::default()
+    };
+    let e = o.validate().unwrap_err();
+    assert!(
+        matches!(e, GraspqError::NonFinite { ref item, .. } if item == "threshold"),
+        "{e}"
+    );
 }

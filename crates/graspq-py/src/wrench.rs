@@ -262,6 +262,16 @@ pub(crate) fn opts(edges: Option<Int>, tol: Option<f64>) -> PyResult<w::Distance
     Ok(o)
 }
 
+/// `o` with a caller's `threshold` (checked: finite).
+pub(crate) fn with_threshold(
+    o: w::DistanceOptions,
+    threshold: Option<f64>,
+) -> PyResult<w::DistanceOptions> {
+    let o = w::DistanceOptions { threshold, ..o };
+    py(o.validate())?;
+    Ok(o)
+}
+
 /// Every contact's inner value when all are of the kind `pick` accepts.
 fn all_of<T>(
     contacts: &[PyRef<'_, PyContact>],
@@ -332,16 +342,21 @@ impl PyGrasp {
     /// With exact cones the value `d` is polished by Newton's method afterwards whatever `tol`, so
     /// a loose `tol` (e.g. 1e-3) is faster and returns the same `d` in nearly all grasps; only the
     /// certificate is wider.
-    #[pyo3(signature = (criterion="w1", cone_edges=None, tol=None))]
+    ///
+    /// `threshold=τ` answers only "is `d < τ`?" (a filter or a ranking): the search stops as soon
+    /// as its interval `[d, bound]` excludes `τ`, so `d < τ` is exact while `d` need not be
+    /// polished and `certified` may be false.
+    #[pyo3(signature = (criterion="w1", cone_edges=None, tol=None, threshold=None))]
     fn distance(
         &self,
         py_: Python<'_>,
         criterion: &str,
         cone_edges: Option<Int>,
         tol: Option<f64>,
+        threshold: Option<f64>,
     ) -> PyResult<PyDistance> {
         let crit: w::Criterion = py(criterion.parse())?;
-        let o = opts(cone_edges, tol)?;
+        let o = with_threshold(opts(cone_edges, tol)?, threshold)?;
         Ok(match &self.inner {
             AnyGrasp::Spatial(g) => to_py(py_.detach(|| g.distance_with(crit, &o))),
             AnyGrasp::Planar(g) => to_py(py_.detach(|| g.distance_with(crit, &o))),
@@ -452,7 +467,7 @@ pub(crate) fn batch3(
 /// 1e-4; 1e-10 is the audit mode). Errors name entries as passed: `mu[g]` or `mu[g, i]`,
 /// `normals[g, i]`, `grasp g: ...`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None))]
+#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None, threshold=None))]
 #[allow(clippy::too_many_arguments)]
 fn distance_batch<'py>(
     py_: Python<'py>,
@@ -469,6 +484,7 @@ fn distance_batch<'py>(
     tangents: Option<&Bound<'py, PyAny>>,
     return_u: bool,
     tol: Option<f64>,
+    threshold: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let (b, m, dim, p) = batch3(points, "points")?;
     let (b2, m2, dim2, n) = batch3(normals, "normals")?;
@@ -505,7 +521,7 @@ fn distance_batch<'py>(
         torque_origin: origin.as_deref(),
         length_scale,
         criterion: py(criterion.parse())?,
-        options: opts(cone_edges, tol)?,
+        options: with_threshold(opts(cone_edges, tol)?, threshold)?,
     };
     let threads = opt_count(threads, "threads")?;
     let r = py(interruptible(py_, |c| {

@@ -49,6 +49,11 @@ pub struct DistanceOptions {
     /// Iteration limit of each phase (support points added). The default, 1000, lets nearly
     /// every grasp certify: at 300 a quarter of 16-contact `W_c^M` grasps stopped at the limit.
     pub max_iter: usize,
+    /// Answer only "is `d < τ`?" (a ranking or a filter): with `Some(τ)` the search stops as
+    /// soon as its certified interval `[d, bound]` excludes `τ`, so `d < τ` is then exactly the
+    /// answer, while `d` itself need not be polished and `certified` (the width `tol`) may be
+    /// false. A grasp whose value is `τ` to the width `tol` is solved as without a threshold.
+    pub threshold: Option<f64>,
 }
 
 /// The default certificate width: the true value lies in `[d, bound]` with
@@ -67,6 +72,7 @@ impl Default for DistanceOptions {
             cone: Cone::Exact,
             tol: DEFAULT_TOL,
             max_iter: 1000,
+            threshold: None,
         }
     }
 }
@@ -94,6 +100,15 @@ impl DistanceOptions {
         }
         if self.max_iter == 0 {
             return Err(bad("max_iter", ">= 1", 0.0));
+        }
+        if let Some(t) = self.threshold
+            && !t.is_finite()
+        {
+            return Err(GraspqError::NonFinite {
+                item: "threshold".into(),
+                index: 0,
+                value: t,
+            });
         }
         if let Cone::Linearised { edges } = self.cone {
             if edges < 3 {
@@ -266,6 +281,10 @@ fn distance_of_columns<const D: usize>(
     for c in &mut unit {
         *c = c.scaled(inv);
     }
+    let opts = &DistanceOptions {
+        threshold: opts.threshold.map(|t| t * inv),
+        ..*opts
+    };
     if criterion == Criterion::W1 && opts.cone == Cone::Exact {
         unit = linear_soft_fingers_as_pieces(&unit);
     }
@@ -471,7 +490,26 @@ fn unit_distance_search<const D: usize>(
     // bound of `d` whatever the inner polytope has reached (e.g. an origin on the boundary,
     // found at once by a support value of zero while the polytope still excludes it).
     let inside = 1e-13 * set1.radius();
-    match inscribed_radius(&set, &corral, opts.tol, opts.max_iter) {
+    // "is d < τ?" in radii: d = −r, so decided once r_lo > −τ or r_hi < −τ
+    let decide = opts.threshold.map(|t| -t);
+    match inscribed_radius(&set, &corral, opts.tol, opts.max_iter, decide) {
+        Inscribed::Radius {
+            lower,
+            upper,
+            nu,
+            converged,
+            iterations: it2,
+        } if !converged && decide.is_some_and(|r| lower > r || upper < r) => {
+            // decided by the threshold: the interval is all that was asked
+            answer(
+                -upper,
+                (-lower).min(inside),
+                scale(-1.0, &nu),
+                zero,
+                opts.tol,
+                iterations + it2,
+            )
+        }
         Inscribed::Radius {
             lower,
             upper,

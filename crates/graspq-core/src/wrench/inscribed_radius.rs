@@ -62,12 +62,14 @@ pub enum Inscribed<const D: usize> {
 }
 
 /// The inscribed radius of `set` about the origin with a certified interval (module docs).
-/// `seeds` are extra support points to start from (e.g. the GJK corral).
+/// `seeds` are extra support points to start from (e.g. the GJK corral). With `decide = Some(r)`
+/// the search also stops as soon as its interval excludes `r` (a threshold query).
 pub fn inscribed_radius<const D: usize>(
     set: &impl SupportMap<D>,
     seeds: &[[f64; D]],
     tol: f64,
     max_iter: usize,
+    decide: Option<f64>,
 ) -> Inscribed<D> {
     let radius = set.radius().max(f64::MIN_POSITIVE);
     let eps = 1e-12 * radius;
@@ -149,7 +151,9 @@ pub fn inscribed_radius<const D: usize>(
         // The facet budget bounds memory (and time) where symmetric grasps make the hull
         // explode: ZQ Example 1's cuboid needs 235k facets for 280 support points.
         let full = hull.live > MAX_FACETS;
-        if converged || noise || stuck || full || it >= max_iter || h - offset <= eps {
+        // a caller asking only whether r exceeds a value has its answer
+        let decided = decide.is_some_and(|r| lower > r || upper < r);
+        if converged || decided || noise || stuck || full || it >= max_iter || h - offset <= eps {
             return Inscribed::Radius {
                 lower: lower.min(upper),
                 upper,

@@ -99,7 +99,7 @@ fn section_k<const K: usize, const D: usize>(
     let to_task = |y: &[f64; K]| -> SVector<f64, D> {
         SVector::from_fn(|r, _| (0..K).map(|c| t[(r, c)] * y[c]).sum())
     };
-    let out = match inscribed_radius(&set, &[], opts.tol, opts.max_iter) {
+    let out = match inscribed_radius(&set, &[], opts.tol, opts.max_iter, None) {
         Inscribed::Radius { upper, nu, .. } if upper <= SupportMap::<K>::zero(&set) => TaskScale {
             // a support value of zero: the origin lies on the boundary of P, so λ = 0
             scale: 0.0,

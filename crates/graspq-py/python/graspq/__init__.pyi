@@ -246,6 +246,7 @@ class Grasp:
         criterion: _Criterion = "w1",
         cone_edges: Optional[int] = None,
         tol: Optional[float] = None,
+        threshold: Optional[float] = None,
     ) -> Distance: ...
     def objective(
         self, u: _ArrayLike, criterion: _Criterion = "w1", cone_edges: Optional[int] = None
@@ -334,6 +335,7 @@ def distance_batch(
     tangents: Optional[_ArrayLike] = None,
     return_u: Literal[False] = False,
     tol: Optional[float] = None,
+    threshold: Optional[float] = None,
 ) -> _NDArrayF: ...
 @overload
 def distance_batch(
@@ -351,6 +353,7 @@ def distance_batch(
     *,
     return_u: Literal[True],
     tol: Optional[float] = None,
+    threshold: Optional[float] = None,
 ) -> tuple[_NDArrayF, _NDArrayF]: ...
 @overload
 def distance_batch(
@@ -367,6 +370,7 @@ def distance_batch(
     tangents: Optional[_ArrayLike] = None,
     return_u: bool = False,
     tol: Optional[float] = None,
+    threshold: Optional[float] = None,
 ) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF]]: ...
 
 # ---- fixture
