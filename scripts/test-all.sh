@@ -34,7 +34,7 @@ rm -rf "$VENV"
 python3 -m venv "$VENV"
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
 # trimesh is a test dependency only (examples/trimesh_grasp.py), never one of the wheel's
-"$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10" "trimesh>=4"
+"$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10" "trimesh>=4" "dask[distributed]>=2023.1" "pyarrow>=12"
 rm -rf target/wheels
 "$VENV/bin/maturin" build --release --locked -m crates/graspq-py/Cargo.toml --out target/wheels -i "$VENV/bin/python"
 "$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps target/wheels/graspq-*.whl

@@ -1,0 +1,172 @@
+"""The measure registry: which columns a dataset run can compute, and the function computing them.
+
+A *measure function* scores a batch of grasps of one object and returns one ``(B,)`` array per
+column it was asked for::
+
+    def fn(object: graspq.Mesh, points, normals, mu, options: MeasureOptions) -> Mapping[str, ndarray]
+
+``points`` and ``normals`` are float64 ``(B, m, 3)``, ``mu`` is float64 ``(B,)`` (the manifest's
+``mu`` or the archive's per-grasp ``mu``), ``options`` carries the rest (contact model, ``mu_s``,
+springs, ``tol``, optional ``tangents`` and ``columns``, the names wanted of this function).
+One function may provide several columns: it is called once per chunk for all of them.
+
+The built-in function wraps :func:`graspq.score_batch` (ZQ eqs. 36-37 in the invariant frame
+eqs. 28-32 and GraspIt!'s eqs. 5-7, LBR's stiffness quality ``Q``) and provides ``w1``, ``wm``,
+``w1_graspit``, ``wm_graspit``, ``q`` and ``force_closure``. More measures are added with
+:func:`register_measure`; the task-measure work's minimal friction ``mu*`` is meant to go in as::
+
+    register_measure({"min_friction": "float64"}, min_friction_columns)
+
+The function travels to the workers with each task (pickled by reference: define it in an
+importable module, or it is pickled by value by cloudpickle), so a registration in the driver
+process is enough.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Literal, Mapping, Optional, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+import graspq as gq
+
+__all__ = [
+    "BUILTIN",
+    "Column",
+    "MeasureFn",
+    "MeasureOptions",
+    "dtype_of",
+    "register_measure",
+    "registered",
+    "resolve",
+    "score_batch_columns",
+]
+
+Dtype = Literal["float64", "bool", "int64"]
+
+
+@dataclass(frozen=True)
+class MeasureOptions:
+    """Everything a measure function may need besides the object, points, normals and ``mu``."""
+
+    contact: str
+    mu_s: float
+    kn: float
+    kt: float
+    tol: Optional[float]
+    tangents: Optional[npt.NDArray[np.float64]]
+    columns: tuple[str, ...]
+
+
+MeasureFn = Callable[
+    [gq.Mesh, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], MeasureOptions],
+    Mapping[str, npt.NDArray[np.generic]],
+]
+
+
+@dataclass(frozen=True)
+class Column:
+    """A registered column: its name, Parquet type and the function computing it."""
+
+    name: str
+    dtype: Dtype
+    fn: MeasureFn
+
+
+def score_batch_columns(
+    object: gq.Mesh,
+    points: npt.NDArray[np.float64],
+    normals: npt.NDArray[np.float64],
+    mu: npt.NDArray[np.float64],
+    options: MeasureOptions,
+) -> dict[str, npt.NDArray[np.generic]]:
+    """The columns of :func:`graspq.score_batch` asked for in ``options.columns``.
+
+    Grasps of equal ``mu`` are scored in one call (one call in all for the manifest's ``mu``);
+    each grasp's value depends on that grasp alone, so it is the value of a direct
+    ``score_batch`` call on the whole object, bit for bit. ``q`` is computed only if asked for
+    (the stiffness costs time). Tangents are not used: the exact cones of ZQ eqs. 1-4 are
+    symmetric about the normal."""
+    want = options.columns
+    stiffness = "q" in want
+    b = points.shape[0]
+    out: dict[str, npt.NDArray[np.generic]] = {
+        c: np.empty(b, dtype=bool if c == "force_closure" else np.float64) for c in want
+    }
+    finite = np.isfinite(mu)
+    if not finite.all():
+        g = int(np.flatnonzero(~finite)[0])
+        raise ValueError(f"grasp {g}: mu = {mu[g]} is not finite")
+    values = np.unique(mu)
+    for value in values:
+        rows = slice(None) if len(values) == 1 else np.flatnonzero(mu == value)
+        s = gq.score_batch(
+            object,
+            points[rows],
+            normals[rows],
+            contact=options.contact,  # type: ignore[arg-type]
+            mu=float(value),
+            mu_s=options.mu_s,
+            kn=options.kn,
+            kt=options.kt,
+            stiffness=stiffness,
+            tol=options.tol,
+        )
+        for c in want:
+            out[c][rows] = getattr(s, c)
+    return out
+
+
+#: The built-in columns, in their default order.
+BUILTIN: tuple[str, ...] = ("w1", "wm", "w1_graspit", "wm_graspit", "q", "force_closure")
+
+_REGISTRY: dict[str, Column] = {
+    name: Column(name, "bool" if name == "force_closure" else "float64", score_batch_columns) for name in BUILTIN
+}
+_DEFAULT: list[str] = list(BUILTIN)
+
+
+def register_measure(columns: Mapping[str, Dtype], fn: MeasureFn, *, default: bool = False) -> None:
+    """Registers ``fn`` as the function computing ``columns`` (name -> ``"float64"``, ``"bool"``
+    or ``"int64"``). With ``default=True`` the columns are also computed when
+    ``score_dataset(measures=None)``. A name already registered raises ``ValueError``, as do
+    the reserved names ``object`` and ``grasp``."""
+    for name, dtype in columns.items():
+        if name in ("object", "grasp") or not name.isidentifier():
+            raise ValueError(f"measure name {name!r} is reserved or not an identifier")
+        if name in _REGISTRY:
+            raise ValueError(f"measure {name!r} is already registered")
+        if dtype not in ("float64", "bool", "int64"):
+            raise ValueError(f"measure {name!r}: dtype must be float64, bool or int64, got {dtype!r}")
+    for name, dtype in columns.items():
+        _REGISTRY[name] = Column(name, dtype, fn)
+        if default:
+            _DEFAULT.append(name)
+
+
+def registered() -> tuple[str, ...]:
+    """Every registered column name, built-ins first."""
+    return tuple(_REGISTRY)
+
+
+def dtype_of(name: str) -> Dtype:
+    """The Parquet type of the registered column ``name``."""
+    return _REGISTRY[name].dtype
+
+
+def resolve(measures: Optional[Sequence[str]]) -> tuple[Column, ...]:
+    """The columns named by ``measures`` (None: the default ones), in that order; an unknown or
+    repeated name raises ``ValueError`` listing the registered ones."""
+    names = list(_DEFAULT) if measures is None else list(measures)
+    if isinstance(measures, str):
+        raise ValueError(f"measures must be a list of names, got the string {measures!r}")
+    if not names:
+        raise ValueError("measures must name at least one measure")
+    unknown = [n for n in names if n not in _REGISTRY]
+    if unknown:
+        raise ValueError(f"unknown measures {unknown}; registered: {list(_REGISTRY)}")
+    if len(set(names)) != len(names):
+        raise ValueError(f"measures {names} name a measure twice")
+    return tuple(_REGISTRY[n] for n in names)
