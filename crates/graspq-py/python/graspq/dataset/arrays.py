@@ -22,7 +22,7 @@ import struct
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional
+from typing import IO, Literal, Optional
 
 import numpy as np
 import numpy.typing as npt
@@ -56,7 +56,7 @@ def _member(name: str) -> str:
     return name + ".npy"
 
 
-def _header(f: "zipfile.ZipExtFile") -> tuple[tuple[int, ...], bool, np.dtype]:
+def _header(f: IO[bytes]) -> tuple[tuple[int, ...], bool, np.dtype]:
     version = np.lib.format.read_magic(f)  # type: ignore[no-untyped-call]
     if version == (1, 0):
         return np.lib.format.read_array_header_1_0(f)  # type: ignore[no-untyped-call, no-any-return]
@@ -123,7 +123,7 @@ def _load(path: Path, z: zipfile.ZipFile, key: str) -> npt.NDArray[np.floating]:
         header_len = f.tell()
     if info.compress_type == zipfile.ZIP_STORED and dtype.kind == "f" and dtype.itemsize == 8:
         offset = _stored_offset(path, info) + header_len
-        order = "F" if fortran else "C"
+        order: Literal["C", "F"] = "F" if fortran else "C"
         if int(np.prod(shape)) == 0:
             return np.zeros(shape, dtype=np.float64)
         return np.memmap(path, dtype=dtype, mode="r", offset=offset, shape=shape, order=order)

@@ -25,7 +25,7 @@ process is enough.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Literal, Mapping, Optional, Sequence
+from typing import Callable, Mapping, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -35,6 +35,7 @@ import graspq as gq
 __all__ = [
     "BUILTIN",
     "Column",
+    "DTYPES",
     "MeasureFn",
     "MeasureOptions",
     "dtype_of",
@@ -44,7 +45,8 @@ __all__ = [
     "score_batch_columns",
 ]
 
-Dtype = Literal["float64", "bool", "int64"]
+#: The Parquet types a measure column may have.
+DTYPES = ("float64", "bool", "int64")
 
 
 @dataclass(frozen=True)
@@ -71,7 +73,7 @@ class Column:
     """A registered column: its name, Parquet type and the function computing it."""
 
     name: str
-    dtype: Dtype
+    dtype: str
     fn: MeasureFn
 
 
@@ -128,7 +130,7 @@ _REGISTRY: dict[str, Column] = {
 _DEFAULT: list[str] = list(BUILTIN)
 
 
-def register_measure(columns: Mapping[str, Dtype], fn: MeasureFn, *, default: bool = False) -> None:
+def register_measure(columns: Mapping[str, str], fn: MeasureFn, *, default: bool = False) -> None:
     """Registers ``fn`` as the function computing ``columns`` (name -> ``"float64"``, ``"bool"``
     or ``"int64"``). With ``default=True`` the columns are also computed when
     ``score_dataset(measures=None)``. A name already registered raises ``ValueError``, as do
@@ -138,7 +140,7 @@ def register_measure(columns: Mapping[str, Dtype], fn: MeasureFn, *, default: bo
             raise ValueError(f"measure name {name!r} is reserved or not an identifier")
         if name in _REGISTRY:
             raise ValueError(f"measure {name!r} is already registered")
-        if dtype not in ("float64", "bool", "int64"):
+        if dtype not in DTYPES:
             raise ValueError(f"measure {name!r}: dtype must be float64, bool or int64, got {dtype!r}")
     for name, dtype in columns.items():
         _REGISTRY[name] = Column(name, dtype, fn)
@@ -151,7 +153,7 @@ def registered() -> tuple[str, ...]:
     return tuple(_REGISTRY)
 
 
-def dtype_of(name: str) -> Dtype:
+def dtype_of(name: str) -> str:
     """The Parquet type of the registered column ``name``."""
     return _REGISTRY[name].dtype
 

@@ -67,7 +67,7 @@ def local_cluster(workers: Optional[int] = None) -> Iterator[Any]:
         n_workers=workers,
         threads_per_worker=threads,
         processes=True,
-        dashboard_address=None,
+        dashboard_address=":0",
         silence_logs=logging.ERROR,
         env={"RAYON_NUM_THREADS": str(threads)},
     )

@@ -189,11 +189,11 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
         _score(fn, names, obj, (p, n, mu, t), options, 0, b, values, ok, failed)
         for name in names:
             valid[name] = ok
-        for g, e in sorted(failed, key=lambda x: x[0]):
+        for g, err in sorted(failed, key=lambda x: x[0]):
             errors.append({
                 "object": c.name, "start": c.start, "stop": c.stop, "grasp": c.start + g, "stage": "score",
-                "measures": list(names), "error": type(e).__name__,
-                "message": re.sub(r"^grasp 0: ", "", str(e)),
+                "measures": list(names), "error": type(err).__name__,
+                "message": re.sub(r"^grasp 0: ", "", str(err)),
             })
     try:
         write_atomic(_table(task, values, valid, errors), c.path)
