@@ -382,6 +382,9 @@ def test_manifest_errors_name_the_field(tmp_path):
         gd.score_dataset(tmp_path / "d" / "manifest.json", tmp_path / "o", tol=2.0)
     with pytest.raises(ValueError, match="chunk"):
         gd.score_dataset(tmp_path / "d" / "manifest.json", tmp_path / "o", chunk=0)
+    with pytest.raises(ValueError, match="workers sizes the embedded LocalCluster"):
+        gd.score_dataset(tmp_path / "d" / "manifest.json", tmp_path / "o", client=object(), workers=2)
+    assert not (tmp_path / "o").exists()  # refused before anything was written
 
 
 def test_npz_members_are_memory_mapped_and_checked_from_headers(tmp_path):

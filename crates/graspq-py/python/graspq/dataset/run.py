@@ -20,7 +20,7 @@ from typing import Any, Iterator, Optional, Sequence, Union
 
 from .arrays import ArraysError, npz_shapes
 from .chunks import Chunk, cut, read_complete, remove_temporaries, write_atomic
-from .manifest import Manifest, load_manifest
+from .manifest import Manifest, ManifestError, load_manifest
 from .measures import Column, resolve
 from .progress import Progress
 from .summary import DatasetError, DatasetSummary, write_errors
@@ -40,10 +40,11 @@ def _cores() -> int:
 
 
 def default_chunk(grasps: int, cores: int) -> int:
-    """About eight chunks per core (so the last ones balance), 16 to 1024 grasps each (a
-    1024-grasp chunk is about a second of one core: the per-task cost of Dask and Parquet,
-    milliseconds, stays below 1 %)."""
-    return max(16, min(1024, math.ceil(grasps / (8 * max(cores, 1)))))
+    """About sixteen chunks per core (so the last ones balance: the cost of a grasp varies
+    tenfold, force-closure grasps being the dearest), 16 to 1024 grasps each (1024 grasps are
+    seconds of one core, so the per-task cost of Dask and Parquet, milliseconds, stays below
+    1 %)."""
+    return max(16, min(1024, math.ceil(grasps / (16 * max(cores, 1)))))
 
 
 @contextmanager
@@ -131,6 +132,22 @@ def _plan(m: Manifest) -> tuple[list[tuple[Any, int]], list[DatasetError]]:
     return ok, errors
 
 
+def _check_settings(m: Manifest, tol: Optional[float]) -> None:
+    """Scores one grasp (four tetrahedral contacts on a unit sphere) with the manifest's
+    settings, so settings that cannot score any grasp (``sfcl`` with ``mu_s = 0``, ...) stop
+    the run with one message instead of an error per grasp."""
+    import numpy as np
+
+    import graspq as gq
+
+    v = np.array([(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)], dtype=float) / np.sqrt(3)
+    try:
+        gq.score_batch(gq.Sphere([0.0, 0.0, 0.0], 1.0), v[None], -v[None], contact=m.contact,  # type: ignore[arg-type]
+                       mu=m.mu, mu_s=m.mu_s, kn=m.kn, kt=m.kt, tol=tol)
+    except gq.GraspqError as e:
+        raise ManifestError(f"{m.path}: these settings cannot score a grasp: {e}") from e
+
+
 def _check_args(tol: Optional[float], chunk: Optional[int]) -> None:
     if tol is not None and (isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 < tol < 1):
         raise ValueError(f"tol must be None or in (0, 1), got {tol!r}")
@@ -165,7 +182,10 @@ def score_dataset(
     that cannot be used at all, or an ``out`` written with other settings."""
     t0 = time.perf_counter()
     _check_args(tol, chunk)
+    if client is not None and workers is not None:
+        raise ValueError("workers sizes the embedded LocalCluster; a given client has its own workers")
     m = load_manifest(manifest)
+    _check_settings(m, tol)
     columns: tuple[Column, ...] = resolve(measures)
     outp = Path(out).resolve()
     outp.mkdir(parents=True, exist_ok=True)
