@@ -132,6 +132,10 @@ def per_core_rates(objects, mu, tol, subset):
     return {k: count / v for k, v in rates.items()}, count, worst, boundary
 
 
+def cpu_seconds():
+    return time.process_time()
+
+
 def warm():
     import pyarrow.parquet  # noqa: F401
 
@@ -168,12 +172,13 @@ def main():
 
     env = {"RAYON_NUM_THREADS": "1"}
     kw = dict(threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40, env=env)
-    c1 = LocalCluster(n_workers=1, **kw)
-    c2 = LocalCluster(n_workers=2, **kw)
+    cluster1 = LocalCluster(n_workers=1, **kw)
+    cluster2 = LocalCluster(n_workers=2, **kw)
     times = {"direct": [], "1 worker": [], "2 workers": []}
+    cpus = {"direct": [], "1 worker": [], "2 workers": []}
     loads = []
     rates = []
-    with Client(c1) as one, Client(c2) as two:
+    with Client(cluster1) as one, Client(cluster2) as two:
         one.run(warm)
         two.run(warm)
         variants = ["direct", "1 worker", "2 workers"]
@@ -182,17 +187,23 @@ def main():
             order = variants[r % 3:] + variants[: r % 3]
             for v in order:
                 if v == "direct":
-                    t0 = time.perf_counter()
+                    c0, t0 = time.process_time(), time.perf_counter()
                     ref = direct(objects, mu, args.tol)
                     times[v].append(time.perf_counter() - t0)
-                    print(f"  round {r + 1} {v}: {times[v][-1]:.2f} s (load {os.getloadavg()[0]:.2f})", flush=True)
+                    cpus[v].append(time.process_time() - c0)
+                    print(f"  round {r + 1} {v}: {times[v][-1]:.2f} s, {cpus[v][-1]:.2f} CPU-s "
+                          f"(load {os.getloadavg()[0]:.2f})", flush=True)
                 else:
                     out = tmp / f"out-{v.replace(' ', '')}-{r}"
-                    s = score_dataset(manifest, out, client=one if v == "1 worker" else two, tol=args.tol,
-                                      chunk=chunk, progress=False)
+                    client = one if v == "1 worker" else two
+                    w0, c0 = client.run(cpu_seconds), time.process_time()
+                    s = score_dataset(manifest, out, client=client, tol=args.tol, chunk=chunk, progress=False)
+                    c1, w1 = time.process_time(), client.run(cpu_seconds)
                     assert s.ok and s.scored == total, str(s)
                     times[v].append(s.seconds)
-                    print(f"  round {r + 1} {v}: {times[v][-1]:.2f} s (load {os.getloadavg()[0]:.2f})", flush=True)
+                    cpus[v].append(c1 - c0 + sum(w1[k] - w0[k] for k in w1))
+                    print(f"  round {r + 1} {v}: {times[v][-1]:.2f} s, {cpus[v][-1]:.2f} CPU-s "
+                          f"(load {os.getloadavg()[0]:.2f})", flush=True)
             if r == 0:
                 import pyarrow.compute as pc
                 import pyarrow.parquet as pq
@@ -207,16 +218,31 @@ def main():
             rates.append(one.submit(per_core_rates, objects, mu, args.tol, args.subset, pure=False).result())
             print(f"round {r + 1}: " + ", ".join(f"{v} {times[v][-1]:.2f} s" for v in variants)
                   + f"; load {loads[-1]:.2f}", flush=True)
-    c1.close()
-    c2.close()
+        # Dask's background CPU (event loops, heartbeats, system monitor) of the idle 2-worker
+        # cluster and this driver (its scheduler): it grows with wall time, so with the load
+        w0, c0, t0 = two.run(cpu_seconds), time.process_time(), time.perf_counter()
+        time.sleep(10)
+        w1, c1, idle_wall = two.run(cpu_seconds), time.process_time(), time.perf_counter() - t0
+        idle = (c1 - c0 + sum(w1[k] - w0[k] for k in w1)) / idle_wall
+    cluster1.close()
+    cluster2.close()
 
     med = {v: statistics.median(ts) for v, ts in times.items()}
+    cpu = {v: statistics.median(ts) for v, ts in cpus.items()}
     print(f"\nmedians of {args.rounds} rounds (load average at round starts: {', '.join(f'{x:.2f}' for x in loads)}):")
     for v in med:
-        print(f"  {v:>9}: {med[v]:7.2f} s, {total / med[v]:7.0f} grasps/s")
-    print(f"  2 workers over direct score_batch: {100 * (med['2 workers'] / med['direct'] - 1):+.1f} % per grasp "
-          "(target <= 10 %; includes planning, Parquet writes, the errors table)")
-    print(f"  2 workers over 1 worker: {med['1 worker'] / med['2 workers']:.2f}x (target >= 1.6x)")
+        print(f"  {v:>9}: {med[v]:7.2f} s wall, {total / med[v]:7.0f} grasps/s; {cpu[v]:7.2f} CPU-s "
+              f"({1e3 * cpu[v] / total:.2f} CPU-ms per grasp), {cpu[v] / med[v]:.2f} cores used on average")
+    print(f"  2 workers over direct score_batch, per grasp: wall {100 * (med['2 workers'] / med['direct'] - 1):+.1f} %, "
+          f"CPU {100 * (cpu['2 workers'] / cpu['direct'] - 1):+.1f} % (target <= 10 %; includes Dask, reading the "
+          "arrays, planning, Parquet writes, the errors table; CPU counts the driver and every worker process)")
+    background = idle * med["2 workers"]
+    print(f"  Dask's background while idle: {idle:.3f} cores (2 workers and the driver's scheduler), so "
+          f"{background:.2f} CPU-s of the 2-worker run's {cpu['2 workers'] - cpu['direct']:+.2f} CPU-s over direct; "
+          f"the rest, {100 * ((cpu['2 workers'] - background) / cpu['direct'] - 1):+.1f} %, is per chunk")
+    print(f"  2 workers over 1 worker: wall {med['1 worker'] / med['2 workers']:.2f}x (target >= 1.6x); "
+          f"the work in CPU-s, 2 x {cpu['1 worker']:.2f} / {cpu['2 workers']:.2f} = "
+          f"{2 * cpu['1 worker'] / cpu['2 workers']:.2f}x is the speedup on two idle cores less the tail's imbalance")
     print("  the 2-worker dataset equals direct score_batch bit for bit (round 1)")
 
     count = rates[0][1]
