@@ -142,9 +142,54 @@ pub fn stiffness_q(
         .iter()
         .map(|v| Point3::from(v.coords - c))
         .collect();
-    match SpatialStiffness::new(k) {
-        Ok(k) => Ok(Some(spatial_quality(&k, &hull)?)),
+    // A singular stiffness has Q = 0. `K` can pass its own check and yet be singular to
+    // rounding: the Schur complement `K_V` of a two-finger grasp then has an eigenvalue of
+    // −2e-13 (seen on antipodal pairs of the dataset generator), which is the same Q = 0.
+    let quality = SpatialStiffness::new(k).and_then(|k| spatial_quality(&k, &hull));
+    match quality {
+        Ok(q) => Ok(Some(q)),
         Err(GraspqError::NotPositiveDefinite { .. }) => Ok(None),
         Err(e) => Err(e),
+    }
+}
+
+#[cfg(test)]
+mod singular_tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    /// Two antipodal frictional fingers hold no rotation about their line: `K` is singular, and
+    /// to rounding its Schur complement may come out slightly negative instead of zero. Either
+    /// way `Q = 0` (`Ok(None)`), never an error.
+    #[test]
+    fn a_two_finger_pinch_has_q_zero_in_every_direction() {
+        let object = ObjectGeometry {
+            center_of_mass: Point3::new(0.1, -0.2, 0.05),
+            max_radius: 2.0,
+            hull_vertices: [-1.0f64, 1.0]
+                .iter()
+                .flat_map(|&x| {
+                    [-1.0f64, 1.0].iter().flat_map(move |&y| {
+                        [-1.0f64, 1.0].iter().map(move |&z| Point3::new(x, y, z))
+                    })
+                })
+                .collect(),
+        };
+        let mut seen = 0;
+        for k in 0..200 {
+            let a = 0.37 * k as f64;
+            let e = Vector3::new(a.cos() * (0.3 * a).sin(), a.sin() * (0.3 * a).sin(), (0.3 * a).cos());
+            let c = Vector3::new(0.01 * (k % 7) as f64, -0.02, 0.003 * (k % 5) as f64);
+            let contacts = [
+                SpatialContact::pcwf(c + e, -e, 0.5).unwrap(),
+                SpatialContact::pcwf(c - e, e, 0.5).unwrap(),
+            ];
+            let q = stiffness_q(&object, &contacts, 1.0, 0.7).unwrap();
+            seen += usize::from(q.is_none());
+            if let Some(q) = q {
+                assert!(q.q.abs() <= 1e-9, "{k}: {}", q.q);
+            }
+        }
+        assert!(seen > 0);
     }
 }
