@@ -164,27 +164,18 @@ pub fn check_threads(threads: usize) -> Result<()> {
 }
 
 /// The grasps of a batch, built on demand from the flat arrays.
-enum Built {
+pub(crate) enum Built {
     Spatial(SpatialGrasp),
     Planar(PlanarGrasp),
 }
 
-/// `d(0, W)` for every grasp of the batch, in parallel ([`distance_batch_with`] without a
-/// [`Control`]).
-pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<BatchResult> {
-    distance_batch_with(spec, threads, &Control::default())
-}
-
-/// `d(0, W)` for every grasp of the batch, in parallel, checking `control` between grasps
-/// (one progress step per grasp). Errors name entries as the caller indexed them: `mu[g]` or
-/// `mu[g, i]` as `mu` was broadcast, `normals[g, i]` for contact `i` of grasp `g`, and
-/// `grasp g: ...` for a grasp that is degenerate as a whole ([`GraspqError::InGrasp`]); when
-/// several grasps are bad, the first one is reported.
-pub fn distance_batch_with(
-    spec: &BatchSpec<'_>,
+/// The checks of a batch's arrays (shapes, coefficients, frame, threads) and a builder of its
+/// grasp `g` from them, shared by the batch measures ([`distance_batch_with`],
+/// [`super::min_friction_batch_with`], the robust quality).
+pub(crate) fn batch_builder<'s>(
+    spec: &'s BatchSpec<'_>,
     threads: Option<usize>,
-    control: &Control,
-) -> Result<BatchResult> {
+) -> Result<impl Fn(usize) -> Result<Built> + Sync + 's> {
     let (b, m, dim) = (spec.grasps, spec.contacts, spec.dim);
     if dim != 2 && dim != 3 {
         return Err(GraspqError::Shape {
@@ -234,10 +225,9 @@ pub fn distance_batch_with(
     } else {
         None
     };
-    let wdim = if dim == 3 { 6 } else { 3 };
 
     // Grasp g, its contacts named by their index i within the grasp.
-    let build = |g: usize| -> Result<Built> {
+    let build = move |g: usize| -> Result<Built> {
         fn row(a: &[f64], j: usize, k: usize) -> &[f64] {
             &a[j * k..(j + 1) * k]
         }
@@ -268,6 +258,28 @@ pub fn distance_batch_with(
             Ok(Built::Planar(PlanarGrasp::new(cs, frame)?))
         }
     };
+    Ok(build)
+}
+
+/// `d(0, W)` for every grasp of the batch, in parallel ([`distance_batch_with`] without a
+/// [`Control`]).
+pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<BatchResult> {
+    distance_batch_with(spec, threads, &Control::default())
+}
+
+/// `d(0, W)` for every grasp of the batch, in parallel, checking `control` between grasps
+/// (one progress step per grasp). Errors name entries as the caller indexed them: `mu[g]` or
+/// `mu[g, i]` as `mu` was broadcast, `normals[g, i]` for contact `i` of grasp `g`, and
+/// `grasp g: ...` for a grasp that is degenerate as a whole ([`GraspqError::InGrasp`]); when
+/// several grasps are bad, the first one is reported.
+pub fn distance_batch_with(
+    spec: &BatchSpec<'_>,
+    threads: Option<usize>,
+    control: &Control,
+) -> Result<BatchResult> {
+    let b = spec.grasps;
+    let wdim = if spec.dim == 3 { 6 } else { 3 };
+    let build = batch_builder(spec, threads)?;
     let one = |g: usize| -> Result<(f64, Vec<f64>, bool)> {
         control.step()?;
         let grasp = build(g).map_err(|e| e.in_grasp(g))?;
@@ -320,7 +332,7 @@ pub fn distance_batch_with(
 /// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
 /// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
 /// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
-fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
+pub(crate) fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
     static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
     let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {

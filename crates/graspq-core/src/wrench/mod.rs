@@ -42,6 +42,7 @@ mod initial_simplex;
 mod inner_hull;
 pub(crate) mod inscribed_radius;
 pub(crate) mod linalg;
+pub mod min_friction;
 pub mod names;
 pub(crate) mod nearest_point;
 mod physical;
@@ -59,6 +60,9 @@ pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tang
 pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
+pub use min_friction::{
+    FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,
+};
 pub use names::ContactKind;
 pub use support::Cone;
 pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};

@@ -1,0 +1,476 @@
+//! The minimal friction coefficient for force closure (issue 15, capability 4):
+//! `μ* = inf{μ : the grasp is force closure when every frictional contact has friction μ}`,
+//! with `μ_s` held fixed for soft fingers and FPC contacts frictionless. Exact, with a
+//! certified interval `[lower, upper]`, `upper/lower − 1 ≤ 1e−9`.
+//!
+//! # Method
+//!
+//! Force closure does not depend on `W_c^1` vs `W_c^M` nor on the frame, so the grasp is
+//! taken as `W_c^1` in its invariant columns (ZQ eqs. 28–32). Contact `i`'s support function
+//! (ZQ eqs. 42–45) with `f = a_i·u`, `ψ = ‖B_iᵀu‖` (`B_i = [b_i c_i]`), `σ = s_i·u` is
+//! `q_i(u; μ) = f − μψ` (PCwF), `f − max(μψ, μ_s|σ|)` (SFCl), `f − (μ²ψ² + μ_s²σ²)^½` (SFCe),
+//! `f` (FPC), and the grasp is not force closure at `μ` iff some `u ≠ 0` has `q_i(u; μ) ≥ 0`
+//! for every `i` (ZQ eq. 8). Cones grow with `μ`, so
+//!
+//! `μ* = sup_u r(u)`, `r(u) = min_i ρ_i(u)`, `ρ_i(u) = max{μ ≥ 0 : q_i(u; μ) ≥ 0}`
+//!
+//! in closed form: `f/ψ` (PCwF, SFCl when `f ≥ μ_s|σ|`), `(f² − μ_s²σ²)^½/ψ` (SFCe when
+//! `f ≥ μ_s|σ|`), `+∞` where `ψ = 0` and the μ-free part holds (`f ≥ 0`, `f ≥ μ_s|σ|`), and
+//! `u` is no witness where the μ-free part fails. This is a generalised fractional program
+//! (a max-min of ratios of a linear and a convex function over a cone). It is solved by the
+//! Crouzeix–Ferland–Schaible iteration: with `μ_k = r(u_{k−1})`,
+//!
+//! `u_k = argmax_{‖u‖≤1} min_i w_i q_i(u; μ_k)`, `w_i = 1/ψ_i(u_{k−1})`,
+//!
+//! which is exactly the `W_c^1` distance of the grasp at `μ = μ_k` with contact `i`'s columns
+//! scaled by `w_i` — its separated (GJK) branch, a convex problem solved to the audit width.
+//! Every `u_k` with a positive value has `q_i(u_k; μ_k) > 0` for all `i`, so
+//! `μ_{k+1} = r(u_k) > μ_k`: the iterates are certified lower bounds, each attained by a
+//! direction `u_k` that separates the origin from `W_c^1(μ_{k+1})` (to rounding). The weights
+//! make the iteration superlinear (CFS 1985): a handful of GJK solves from `μ = 0`. When it
+//! stalls, the upper bound is a certified force-closure distance (`bound < 0`, ZQ eq. 36) at
+//! `μ_hi = μ_lo(1 + δ)`, `δ = 5e−10`. The distance's own inner polytope would need thousands
+//! of points to reach a boundary `1e−10` away, so the certificate is a polytope built for the
+//! purpose (`certify_closure`): the support points of every contact around the worst
+//! direction `u*` of the lower bound, whose inscribed radius about the origin is positive —
+//! `0 ∈ int conv P ⊂ W_c^1(μ_hi)` (the inner-polytope certificate of ZQ eq. 36's distance, on a
+//! finite set). If it fails, larger steps are tried, then a full distance at `μ_lo(1 + 1e−3)`,
+//! which gives either a new witness (the iteration resumes) or a loose upper bound
+//! (`certified = false`).
+//!
+//! # `μ* = +∞`, decided exactly
+//!
+//! `μ* = +∞` iff some `u ≠ 0` has `B_iᵀu = 0` for every frictional contact and its μ-free parts
+//! hold (a sequence `u_k` on the sphere with `r(u_k) → ∞` has `ψ_i(u_k) → 0`; its limit point
+//! is such a `u`, the conditions being closed). Such a `u` exists iff the origin is not in the
+//! interior of the polytope of the points `a_i` (FPC, PCwF), `a_i ± μ_s s_i` (soft fingers) and
+//! `±b_i, ±c_i` (every frictional contact): `u·(±b_i) ≥ 0` forces `b_iᵀu = 0`. This is one
+//! `W_c^1` distance of frictionless contacts — the grasp "at `μ = ∞`".
+//!
+//! `μ* = 0` (with `upper = 0`) where the grasp is force closure at `μ = 0`.
+use super::aggregate::{Criterion, WrenchSet};
+use super::batch::{BatchSpec, Built, batch_builder, shared_pool};
+use super::contact::ContactModel;
+use super::distance::{AUDIT_TOL, DistanceOptions, distance_of};
+use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
+use super::inscribed_radius::{Inscribed, inscribed_radius};
+use super::linalg::dot;
+use super::names::ContactKind;
+use super::nearest_point::{Nearest, nearest_point};
+use super::support::{Cone, contact_support};
+use crate::control::Control;
+use crate::error::Result;
+use rayon::prelude::*;
+
+/// The minimal friction coefficient `μ*` for force closure and its certified interval.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MinFriction {
+    /// `μ*`: the certified lower bound (attained: the grasp is not force closure at `lower`,
+    /// to rounding); `+∞` where no `μ` suffices, `0` where the grasp is force closure
+    /// without friction.
+    pub mu: f64,
+    /// Certified lower bound of `μ*` (a direction separates the origin from `W_c^1(lower)`).
+    pub lower: f64,
+    /// Certified upper bound: the grasp is force closure at `upper` (`+∞` if none was found).
+    pub upper: f64,
+    /// Whether `upper/lower − 1 ≤ 1e−9` (or both are `0` or both `+∞`; `upper ≤ 1e−9` when
+    /// `lower = 0`).
+    pub certified: bool,
+    /// Convex subproblems solved (GJK solves and distances).
+    pub iterations: usize,
+}
+
+/// The relative width at which the interval counts as exact.
+pub const MIN_FRICTION_TOL: f64 = 1e-9;
+
+/// The step above the lower bound at which force closure is certified.
+const DELTA: f64 = 5e-10;
+
+/// The relative steps above the lower bound at which force closure is tried, smallest first.
+const STEPS: [f64; 8] = [DELTA, 9e-10, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
+
+/// Iteration limit of the fractional iteration (it usually stops after 3–8).
+const MAX_ROUNDS: usize = 60;
+
+/// The columns with every frictional contact's `μ` replaced (FPC stays frictionless).
+fn with_mu<const D: usize>(cols: &[ContactColumns<D>], mu: f64) -> Vec<ContactColumns<D>> {
+    cols.iter()
+        .map(|c| ContactColumns {
+            model: match c.model {
+                ContactModel::Fpc => ContactModel::Fpc,
+                ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
+                ContactModel::Sfcl { mu_s, .. } => ContactModel::Sfcl { mu, mu_s },
+                ContactModel::Sfce { mu_s, .. } => ContactModel::Sfce { mu, mu_s },
+            },
+            ..*c
+        })
+        .collect()
+}
+
+/// `ψ_i(u) = ‖B_iᵀu‖` (zero for FPC).
+fn psi<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
+    if c.model == ContactModel::Fpc {
+        return 0.0;
+    }
+    dot(&c.b, u).hypot(dot(&c.c, u))
+}
+
+/// `ρ_i(u)`: the largest `μ` with `q_i(u; μ) ≥ 0` (module docs), `−∞` where the μ-free part
+/// fails.
+fn rho<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
+    let f = dot(&c.a, u);
+    let spin = c.model.mu_s() * dot(&c.s, u).abs();
+    if f < 0.0 || f < spin {
+        return f64::NEG_INFINITY;
+    }
+    let p = psi(c, u);
+    if c.model == ContactModel::Fpc || p == 0.0 {
+        return f64::INFINITY;
+    }
+    match c.model {
+        ContactModel::Sfce { .. } => ((f - spin) * (f + spin)).sqrt() / p,
+        _ => f / p,
+    }
+}
+
+/// `r(u) = min_i ρ_i(u)`.
+fn ratio<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> f64 {
+    cols.iter().map(|c| rho(c, u)).fold(f64::INFINITY, f64::min)
+}
+
+/// The CFS weights `1/ψ_i(u)`, with `ψ_i` floored at `1e−3` of the largest (FPC contacts and
+/// contacts with no tangential component along `u` get that floor).
+fn weights<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> Vec<f64> {
+    let p: Vec<f64> = cols.iter().map(|c| psi(c, u)).collect();
+    let top = p.iter().copied().fold(0.0, f64::max);
+    if !(top > 0.0 && top.is_finite()) {
+        return vec![1.0; cols.len()];
+    }
+    p.iter().map(|&x| 1.0 / x.max(1e-3 * top)).collect()
+}
+
+/// The subproblem: the maximiser of `min_i w_i q_i(u; μ)` over the unit ball when it is
+/// positive (the separated branch of the `W_c^1` distance), `None` when the origin is in the
+/// weighted set (to GJK's tolerance). Returns the GJK iterations too.
+fn separate<const D: usize>(
+    cols: &[ContactColumns<D>],
+    mu: f64,
+    w: &[f64],
+) -> (Option<[f64; D]>, usize) {
+    let set_cols: Vec<ContactColumns<D>> = with_mu(cols, mu)
+        .iter()
+        .zip(w)
+        .map(|(c, &wi)| c.folded().scaled(wi))
+        .collect();
+    let set = WrenchSet {
+        cols: &set_cols,
+        criterion: Criterion::W1,
+        cone: Cone::Exact,
+    };
+    match nearest_point(&set, AUDIT_TOL, 1000) {
+        // any direction GJK ends on is a candidate witness: its ratio decides (near `μ*` GJK
+        // stops at its iteration limit with a gap of about 1e-8 of the set's size)
+        Nearest::Separated { u, iterations, .. } => (Some(u), iterations),
+        Nearest::Inside { iterations, .. } => (None, iterations),
+    }
+}
+
+/// The verdict of a full distance: `Some(true)` certified force closure (`bound < 0`),
+/// `Some(false)` with a witness `u` (`d ≥ 0` attained), `None` undecided.
+fn closure<const D: usize>(cols: &[ContactColumns<D>]) -> (Option<bool>, [f64; D]) {
+    let opts = DistanceOptions {
+        tol: 0.5,
+        ..DistanceOptions::default()
+    };
+    let r = distance_of(cols, Criterion::W1, &opts);
+    let u: [f64; D] = r.u.into();
+    if r.bound < 0.0 {
+        (Some(true), u)
+    } else if r.d >= 0.0 {
+        (Some(false), u)
+    } else {
+        (None, u)
+    }
+}
+
+/// Whether the grasp is force closure at `μ`, shown by a polytope inside `W_c^1(μ)` that holds
+/// the origin in its interior (its inscribed radius about the origin is positive): the support
+/// points of every `W_i(μ)` (ZQ eqs. 42–45) in the directions `u`, `u ± η e_k` (rings
+/// `η = 1e−6 … 1e−3`) and `±e_k`. With `u` the worst direction at the lower bound, the
+/// polytope's facets near the origin are within `O(η²)` of `W_c^1(μ)`'s boundary, while the
+/// origin lies `O((μ − μ*)ψ)` inside it. `false` means only "not shown".
+fn certify_closure<const D: usize>(cols: &[ContactColumns<D>], mu: f64, u: &[f64; D]) -> bool {
+    let hi: Vec<ContactColumns<D>> = with_mu(cols, mu).iter().map(|c| c.folded()).collect();
+    let mut dirs = vec![*u];
+    for k in 0..D {
+        for sign in [1.0, -1.0] {
+            for eta in [1e-6, 1e-5, 1e-4, 1e-3] {
+                let mut v = *u;
+                v[k] += sign * eta;
+                dirs.push(v);
+            }
+            let mut e = [0.0; D];
+            e[k] = sign;
+            dirs.push(e);
+        }
+    }
+    let pts: Vec<ContactColumns<D>> = hi
+        .iter()
+        .flat_map(|c| {
+            dirs.iter()
+                .map(|v| fpc_point(contact_support(c, &v.map(|x| -x), Cone::Exact).1))
+        })
+        .collect();
+    let set = WrenchSet {
+        cols: &pts,
+        criterion: Criterion::W1,
+        cone: Cone::Exact,
+    };
+    matches!(
+        inscribed_radius(&set, &[], 0.5, 3000),
+        Inscribed::Radius { lower, .. } if lower > 0.0
+    )
+}
+
+/// A frictionless "contact" whose wrench set is the single point `a`.
+fn fpc_point<const D: usize>(a: [f64; D]) -> ContactColumns<D> {
+    ContactColumns {
+        a,
+        b: [0.0; D],
+        c: [0.0; D],
+        s: [0.0; D],
+        model: ContactModel::Fpc,
+    }
+}
+
+/// Whether `μ* = +∞` (module docs): the frictionless grasp of the points `a_i`, `a_i ± μ_s s_i`
+/// and `±b_i, ±c_i` is not force closure.
+fn needs_infinite_friction<const D: usize>(cols: &[ContactColumns<D>]) -> bool {
+    let point = fpc_point::<D>;
+    let mut pts = Vec::with_capacity(5 * cols.len());
+    for c in cols {
+        let mu_s = c.model.mu_s();
+        if mu_s > 0.0 && c.s.iter().any(|&x| x != 0.0) {
+            for sign in [1.0, -1.0] {
+                pts.push(point(std::array::from_fn(|k| {
+                    c.a[k] + sign * mu_s * c.s[k]
+                })));
+            }
+        } else {
+            pts.push(point(c.a));
+        }
+        if c.model != ContactModel::Fpc {
+            for t in [c.b, c.c] {
+                if t.iter().any(|&x| x != 0.0) {
+                    pts.push(point(t));
+                    pts.push(point(t.map(|x| -x)));
+                }
+            }
+        }
+    }
+    closure(&pts).0 != Some(true)
+}
+
+/// `μ*` of the contacts' columns (module docs).
+pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> MinFriction {
+    let mut iterations = 1;
+    if needs_infinite_friction(cols) {
+        return MinFriction {
+            mu: f64::INFINITY,
+            lower: f64::INFINITY,
+            upper: f64::INFINITY,
+            certified: true,
+            iterations,
+        };
+    }
+    let done = |lower: f64, upper: f64, iterations: usize| MinFriction {
+        mu: lower,
+        lower,
+        upper,
+        certified: upper == lower || upper <= lower * (1.0 + MIN_FRICTION_TOL),
+        iterations,
+    };
+    // μ = 0: a separating direction starts the iteration; otherwise the grasp is force
+    // closure without friction (μ* = 0) or on the boundary there.
+    let (mut lower, mut u) = match separate(cols, 0.0, &vec![1.0; cols.len()]) {
+        (Some(u), it) => {
+            iterations += usize::from(it > 0);
+            (ratio(cols, &u).max(0.0), u)
+        }
+        (None, _) => {
+            iterations += 1;
+            match closure(&with_mu(cols, 0.0)) {
+                (Some(true), _) => return done(0.0, 0.0, iterations),
+                (_, u) => (ratio(cols, &u).max(0.0), u),
+            }
+        }
+    };
+    let mut upper = f64::INFINITY;
+    for _ in 0..MAX_ROUNDS {
+        // the fractional iteration from the witness u
+        for _ in 0..MAX_ROUNDS {
+            if !(lower > 0.0 && lower.is_finite()) {
+                break;
+            }
+            iterations += 1;
+            let (next, _) = separate(cols, lower, &weights(cols, &u));
+            let Some(v) = next else { break };
+            let r = ratio(cols, &v);
+            if !(r > lower) {
+                break;
+            }
+            let stalled = r <= lower * (1.0 + 1e-13);
+            (lower, u) = (r, v);
+            if stalled {
+                break;
+            }
+        }
+        // the certificate above it: a polytope of support points inside W_c^1(hi) that holds
+        // the origin in its interior, at the smallest step that shows it
+        iterations += 1;
+        if let Some(hi) = STEPS.iter().find_map(|&step| {
+            let hi = if lower > 0.0 {
+                lower * (1.0 + step)
+            } else {
+                step
+            };
+            certify_closure(cols, hi, &u).then_some(hi)
+        }) {
+            upper = hi;
+            break;
+        }
+        // none did: the full distance a little higher, a witness or a (loose) upper bound
+        let hi = if lower > 0.0 { lower * 1.001 } else { 1e-3 };
+        iterations += 1;
+        match closure(&with_mu(cols, hi)) {
+            (Some(true), _) => {
+                upper = hi;
+                break;
+            }
+            (Some(false), v) if ratio(cols, &v) > lower => (lower, u) = (ratio(cols, &v), v),
+            _ => {
+                // a loose bracket by doubling (μ* is finite: the test at μ = ∞ passed)
+                let mut h = hi;
+                for _ in 0..60 {
+                    h *= 2.0;
+                    iterations += 1;
+                    if closure(&with_mu(cols, h)).0 == Some(true) {
+                        upper = h;
+                        break;
+                    }
+                }
+                break;
+            }
+        }
+    }
+    let mut r = done(lower, upper, iterations);
+    if lower == 0.0 && upper <= MIN_FRICTION_TOL {
+        // boundary at μ = 0: the infimum is 0, to the absolute width 1e-9
+        r.certified = true;
+    }
+    r
+}
+
+/// The invariant-frame columns of a grasp's contacts (force closure does not depend on the
+/// frame); the grasp's own columns when it already is, or when its points coincide.
+macro_rules! min_friction_api {
+    ($ty:ty) => {
+        impl $ty {
+            /// The minimal friction coefficient `μ*` for force closure with its certified
+            /// interval (module [`crate::wrench::min_friction`]; ZQ eqs. 8, 36, 42–45). The
+            /// contacts' own `μ` is ignored; `μ_s` is kept.
+            pub fn min_friction(&self) -> MinFriction {
+                if self.frame() == TorqueFrame::Invariant {
+                    return min_friction_of(self.columns());
+                }
+                match <$ty>::new(self.contacts().to_vec(), TorqueFrame::Invariant) {
+                    Ok(g) => min_friction_of(g.columns()),
+                    Err(_) => min_friction_of(self.columns()),
+                }
+            }
+        }
+    };
+}
+
+min_friction_api!(SpatialGrasp);
+min_friction_api!(PlanarGrasp);
+
+/// A batch of grasps for [`min_friction_batch`]: flat row-major arrays as in
+/// [`super::BatchSpec`], without `μ` (it is what is computed).
+#[derive(Debug, Clone, Copy)]
+pub struct FrictionBatchSpec<'a> {
+    /// 3 (spatial) or 2 (planar).
+    pub dim: usize,
+    /// Number of grasps `B`.
+    pub grasps: usize,
+    /// Contacts per grasp `m`.
+    pub contacts: usize,
+    /// `B·m·dim` contact positions.
+    pub points: &'a [f64],
+    /// `B·m·dim` unit inward normals.
+    pub normals: &'a [f64],
+    /// Optional `B·m·3` first tangents (spatial only; `μ*` does not depend on them).
+    pub tangents: Option<&'a [f64]>,
+    /// Contact model kind (`fpc` contacts need no friction: `μ*` is `0` or `+∞`).
+    pub contact: ContactKind,
+    /// `μ_s` for soft fingers: one value, one per grasp or one per contact.
+    pub mu_s: &'a [f64],
+}
+
+/// `μ*` for every grasp of the batch, in parallel ([`min_friction_batch_with`] without a
+/// [`Control`]).
+pub fn min_friction_batch(
+    spec: &FrictionBatchSpec<'_>,
+    threads: Option<usize>,
+) -> Result<Vec<MinFriction>> {
+    min_friction_batch_with(spec, threads, &Control::default())
+}
+
+/// `μ*` for every grasp of the batch, in parallel on the shared pool of
+/// [`super::distance_batch`], checking `control` between grasps (one progress step per grasp).
+/// The arrays are checked as by [`super::distance_batch`] (each grasp is built with the
+/// placeholder `μ = 1`, so errors name the same entries).
+pub fn min_friction_batch_with(
+    spec: &FrictionBatchSpec<'_>,
+    threads: Option<usize>,
+    control: &Control,
+) -> Result<Vec<MinFriction>> {
+    let batch = BatchSpec {
+        dim: spec.dim,
+        grasps: spec.grasps,
+        contacts: spec.contacts,
+        points: spec.points,
+        normals: spec.normals,
+        tangents: spec.tangents,
+        mu: &[1.0],
+        mu_s: spec.mu_s,
+        contact: spec.contact,
+        torque_origin: None,
+        length_scale: None,
+        criterion: Criterion::W1,
+        options: DistanceOptions::default(),
+    };
+    let build = batch_builder(&batch, threads)?;
+    let one = |g: usize| -> Result<MinFriction> {
+        control.step()?;
+        Ok(match build(g).map_err(|e| e.in_grasp(g))? {
+            Built::Spatial(s) => s.min_friction(),
+            Built::Planar(p) => p.min_friction(),
+        })
+    };
+    let b = spec.grasps;
+    let run = || -> Result<Vec<MinFriction>> {
+        if let Some(e) = (0..b)
+            .into_par_iter()
+            .find_map_first(|g| build(g).err().map(|e| e.in_grasp(g)))
+        {
+            return Err(e);
+        }
+        control.begin(b as u64);
+        (0..b).into_par_iter().with_max_len(1).map(one).collect()
+    };
+    match threads.and_then(shared_pool) {
+        Some(pool) => pool.install(run),
+        None => run(),
+    }
+}

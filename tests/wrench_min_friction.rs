@@ -1,0 +1,349 @@
+//! The minimal friction coefficient `μ*` for force closure (issue 15, capability 4): the bracket
+//! `FC at μ*(1 + 1e−6)`, `not FC at μ*(1 − 1e−6)` with the distance (ZQ eq. 36) for every
+//! frictional model, spatial and planar; closed forms; `+∞` and `0`; frame and unit invariance;
+//! the batch.
+use graspq::wrench::*;
+use nalgebra::{Rotation3, Vector2, Vector3};
+use proptest::prelude::*;
+
+fn spatial_model(kind: u8, mu: f64, mu_s: f64) -> ContactModel {
+    match kind % 4 {
+        0 => ContactModel::Fpc,
+        1 => ContactModel::Pcwf { mu },
+        2 => ContactModel::Sfcl { mu, mu_s },
+        _ => ContactModel::Sfce { mu, mu_s },
+    }
+}
+
+fn with_mu(cs: &[SpatialContact], mu: f64) -> Vec<SpatialContact> {
+    cs.iter()
+        .map(|c| SpatialContact {
+            model: match c.model {
+                ContactModel::Fpc => ContactModel::Fpc,
+                ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
+                ContactModel::Sfcl { mu_s, .. } => ContactModel::Sfcl { mu, mu_s },
+                ContactModel::Sfce { mu_s, .. } => ContactModel::Sfce { mu, mu_s },
+            },
+            ..*c
+        })
+        .collect()
+}
+
+/// Force closure certified by the distance (ZQ eq. 36): its upper bound is negative. (Its
+/// `force_closure` flag is `d < 0`, an attained value: a few grasps within 1e-8 of the boundary
+/// have `d < 0 < bound`, which is no certificate either way.)
+fn fc_spatial(cs: &[SpatialContact], mu: f64) -> bool {
+    let g = SpatialGrasp::new(with_mu(cs, mu), TorqueFrame::Invariant).unwrap();
+    g.distance_with(Criterion::W1, &DistanceOptions::audit())
+        .bound
+        < 0.0
+}
+
+fn fc_planar(cs: &[PlanarContact], mu: f64) -> bool {
+    let cs: Vec<PlanarContact> = cs
+        .iter()
+        .map(|c| PlanarContact {
+            model: match c.model {
+                PlanarModel::Fpc => PlanarModel::Fpc,
+                PlanarModel::Pcwf { .. } => PlanarModel::Pcwf { mu },
+            },
+            ..*c
+        })
+        .collect();
+    let g = PlanarGrasp::new(cs, TorqueFrame::Invariant).unwrap();
+    g.distance_with(Criterion::W1, &DistanceOptions::audit())
+        .bound
+        < 0.0
+}
+
+/// The exact interval of the closed forms: `upper/lower − 1 ≤ 1e−9`.
+fn check_interval(r: &MinFriction) {
+    assert!(r.certified, "{r:?}");
+    assert!(r.lower <= r.mu && r.mu <= r.upper, "{r:?}");
+    assert!(r.upper <= r.lower * (1.0 + MIN_FRICTION_TOL), "{r:?}");
+}
+
+/// The interval reached on general grasps (see docs/friction.md, "Accuracy"): valid and
+/// finite; `certified` says whether it met `1e−9`.
+fn check_loose(r: &MinFriction) {
+    assert!(
+        r.lower <= r.mu && r.mu <= r.upper && r.upper.is_finite(),
+        "{r:?}"
+    );
+    assert_eq!(
+        r.certified,
+        r.upper <= r.lower * (1.0 + MIN_FRICTION_TOL),
+        "{r:?}"
+    );
+}
+
+/// Contacts on the unit sphere with inward normals tilted at random.
+fn sphere_contacts(raw: &[([f64; 3], [f64; 3], u8, f64)]) -> Vec<SpatialContact> {
+    raw.iter()
+        .map(|(p, t, k, ms)| {
+            let p = Vector3::from(*p);
+            let p = if p.norm() < 1e-3 {
+                Vector3::new(p[0] + 1.0, p[1], p[2] - 0.5).normalize()
+            } else {
+                p.normalize()
+            };
+            let n = (-p + 0.5 * Vector3::from(*t)).normalize();
+            SpatialContact::new(p, n, spatial_model(*k, 0.5, *ms), None).unwrap()
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn spatial_bracket_holds_for_every_model(
+        raw in prop::collection::vec(
+            (prop::array::uniform3(-1.0..1.0f64), prop::array::uniform3(-1.0..1.0f64), 0u8..4, 0.01..0.3f64),
+            3..6,
+        ),
+        kind in 1u8..4,
+    ) {
+        // all contacts of one frictional model but the FPC ones drawn as 0
+        let raw: Vec<_> = raw.iter().map(|&(p, t, k, ms)| (p, t, if k == 0 { 0 } else { kind }, ms)).collect();
+        let cs = sphere_contacts(&raw);
+        let g = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant).unwrap();
+        let r = g.min_friction();
+        if r.mu.is_finite() && r.mu > 0.0 {
+            check_loose(&r);
+            prop_assert!(fc_spatial(&cs, r.upper * (1.0 + 1e-6)), "{:?}", r);
+            prop_assert!(!fc_spatial(&cs, r.lower * (1.0 - 1e-6)), "{:?}", r);
+        } else if r.mu == 0.0 {
+            prop_assert!(r.certified && fc_spatial(&cs, 0.0));
+        } else {
+            prop_assert!(!fc_spatial(&cs, 100.0), "{:?}", r);
+        }
+    }
+
+    #[test]
+    fn planar_bracket_holds(
+        raw in prop::collection::vec((-3.14..3.14f64, -0.8..0.8f64, 0u8..5), 2..5),
+    ) {
+        let cs: Vec<PlanarContact> = raw
+            .iter()
+            .map(|&(a, tilt, k)| {
+                let p = Vector2::new(a.cos(), a.sin());
+                let n = Rotation3::from_axis_angle(&Vector3::z_axis(), tilt)
+                    * Vector3::new(-p.x, -p.y, 0.0);
+                let model = if k == 0 { PlanarModel::Fpc } else { PlanarModel::Pcwf { mu: 0.3 } };
+                PlanarContact::new_indexed(0, p, Vector2::new(n.x, n.y), model).unwrap()
+            })
+            .collect();
+        let Ok(g) = PlanarGrasp::new(cs.clone(), TorqueFrame::Invariant) else { return Ok(()) };
+        let r = g.min_friction();
+        if r.mu.is_finite() && r.mu > 0.0 {
+            check_loose(&r);
+            prop_assert!(fc_planar(&cs, r.upper * (1.0 + 1e-6)), "{:?}", r);
+            prop_assert!(!fc_planar(&cs, r.lower * (1.0 - 1e-6)), "{:?}", r);
+        } else if r.mu == 0.0 {
+            prop_assert!(r.certified && fc_planar(&cs, 0.0));
+        } else {
+            prop_assert!(!fc_planar(&cs, 100.0), "{:?}", r);
+        }
+    }
+}
+
+#[test]
+fn planar_tilted_antipodal_pair_needs_tan_theta() {
+    for theta in [0.05f64, 0.3, 0.7, 1.2] {
+        let n = Vector2::new(theta.cos(), theta.sin());
+        let cs = vec![
+            PlanarContact::pcwf(Vector2::new(-1.0, 0.0), n, 0.1).unwrap(),
+            PlanarContact::pcwf(Vector2::new(1.0, 0.0), -n, 0.1).unwrap(),
+        ];
+        let r = PlanarGrasp::new(cs, TorqueFrame::Invariant)
+            .unwrap()
+            .min_friction();
+        check_interval(&r);
+        assert!(
+            (r.mu - theta.tan()).abs() <= 2e-9 * theta.tan(),
+            "θ = {theta}: {r:?} vs {}",
+            theta.tan()
+        );
+    }
+}
+
+#[test]
+fn spatial_soft_finger_pair_needs_tan_theta() {
+    for soft in [
+        |mu| ContactModel::Sfcl { mu, mu_s: 0.2 },
+        |mu| ContactModel::Sfce { mu, mu_s: 0.2 },
+    ] {
+        for theta in [0.1f64, 0.5, 1.0] {
+            let n1 = Vector3::new(theta.cos(), theta.sin(), 0.0);
+            let n2 = Vector3::new(-theta.cos(), theta.sin(), 0.0);
+            let cs = vec![
+                SpatialContact::new(Vector3::new(-1.0, 0.0, 0.0), n1, soft(0.1), None).unwrap(),
+                SpatialContact::new(Vector3::new(1.0, 0.0, 0.0), n2, soft(0.1), None).unwrap(),
+            ];
+            let r = SpatialGrasp::new(cs, TorqueFrame::Invariant)
+                .unwrap()
+                .min_friction();
+            check_interval(&r);
+            assert!(
+                (r.mu - theta.tan()).abs() <= 2e-9 * theta.tan(),
+                "θ = {theta}: {r:?} vs {}",
+                theta.tan()
+            );
+        }
+    }
+}
+
+#[test]
+fn two_point_contacts_in_space_need_infinite_friction() {
+    let cs = vec![
+        SpatialContact::pcwf(Vector3::new(-1.0, 0.0, 0.0), Vector3::x(), 0.5).unwrap(),
+        SpatialContact::pcwf(Vector3::new(1.0, 0.0, 0.0), -Vector3::x(), 0.5).unwrap(),
+    ];
+    let r = SpatialGrasp::new(cs, TorqueFrame::Invariant)
+        .unwrap()
+        .min_friction();
+    assert_eq!(
+        (r.mu, r.lower, r.upper, r.certified),
+        (f64::INFINITY, f64::INFINITY, f64::INFINITY, true)
+    );
+}
+
+/// Frictionless contacts on the cube `[−1, 1]³`, three on each face at off-centre points, that
+/// are force closure without friction (checked by the distance).
+fn cube_fpc() -> Vec<SpatialContact> {
+    let mut cs = vec![];
+    for k in 0..3 {
+        for s in [1.0, -1.0] {
+            for (a, b) in [(0.5, 0.0), (-0.5, 0.3), (0.0, -0.5)] {
+                let mut p = [0.0; 3];
+                p[k] = s;
+                p[(k + 1) % 3] = a;
+                p[(k + 2) % 3] = b;
+                let mut n = [0.0; 3];
+                n[k] = -s;
+                let m = ContactModel::Pcwf { mu: 0.3 };
+                cs.push(SpatialContact::new(Vector3::from(p), Vector3::from(n), m, None).unwrap());
+            }
+        }
+    }
+    cs
+}
+
+#[test]
+fn frictionless_force_closure_needs_no_friction() {
+    let cs = cube_fpc();
+    assert!(
+        fc_spatial(&cs, 0.0),
+        "the chosen contacts are force closure without friction"
+    );
+    let r = SpatialGrasp::new(cs, TorqueFrame::Invariant)
+        .unwrap()
+        .min_friction();
+    assert_eq!((r.mu, r.lower, r.upper, r.certified), (0.0, 0.0, 0.0, true));
+}
+
+fn three_finger() -> Vec<SpatialContact> {
+    let m = ContactModel::Sfce { mu: 0.5, mu_s: 0.1 };
+    [0.0f64, 2.2, 4.1]
+        .iter()
+        .map(|&a| {
+            let p = Vector3::new(a.cos(), a.sin(), 0.2 * a.sin());
+            let n = (-p + Vector3::new(0.1, 0.3, 0.2)).normalize();
+            SpatialContact::new(p, n, m, None).unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn frame_and_units_do_not_change_mu_star() {
+    let cs = three_finger();
+    let r0 = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant)
+        .unwrap()
+        .min_friction();
+    check_loose(&r0);
+    let rot = Rotation3::from_euler_angles(0.3, -1.1, 2.0);
+    let shift = Vector3::new(5.0, -2.0, 7.0);
+    for lambda in [1.0, 1e-3, 250.0] {
+        let moved: Vec<SpatialContact> = cs
+            .iter()
+            .map(|c| {
+                SpatialContact::new(
+                    lambda * (rot * c.point + shift),
+                    rot * c.normal,
+                    c.model.with_length_scaled(lambda),
+                    None,
+                )
+                .unwrap()
+            })
+            .collect();
+        for frame in [
+            TorqueFrame::Invariant,
+            TorqueFrame::Classic {
+                origin: Vector3::new(1.0, 2.0, 3.0),
+                length: 0.7,
+            },
+        ] {
+            let r = SpatialGrasp::new(moved.clone(), frame)
+                .unwrap()
+                .min_friction();
+            // both intervals hold μ*: they overlap
+            assert!(
+                r.lower <= r0.upper && r0.lower <= r.upper,
+                "λ = {lambda}: {r:?} vs {r0:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn batch_equals_singles_whatever_the_threads() {
+    let grasps = [three_finger(), cube_fpc(), {
+        let mut g = three_finger();
+        g[1].normal = (g[1].normal + Vector3::new(0.0, 0.4, 0.0)).normalize();
+        g
+    }];
+    let m = 3;
+    let (mut points, mut normals) = (vec![], vec![]);
+    for g in &grasps {
+        for c in g.iter().take(m) {
+            points.extend(c.point.iter());
+            normals.extend(c.normal.iter());
+        }
+    }
+    let spec = FrictionBatchSpec {
+        dim: 3,
+        grasps: grasps.len(),
+        contacts: m,
+        points: &points,
+        normals: &normals,
+        tangents: None,
+        contact: ContactKind::Sfce,
+        mu_s: &[0.1],
+    };
+    let singles: Vec<MinFriction> = grasps
+        .iter()
+        .map(|g| {
+            let cs: Vec<SpatialContact> = g
+                .iter()
+                .take(m)
+                .map(|c| {
+                    SpatialContact::new(
+                        c.point,
+                        c.normal,
+                        ContactModel::Sfce { mu: 1.0, mu_s: 0.1 },
+                        None,
+                    )
+                    .unwrap()
+                })
+                .collect();
+            SpatialGrasp::new(cs, TorqueFrame::Invariant)
+                .unwrap()
+                .min_friction()
+        })
+        .collect();
+    for threads in [None, Some(1), Some(2)] {
+        let b = min_friction_batch(&spec, threads).unwrap();
+        assert_eq!(b, singles, "threads {threads:?}");
+    }
+}
