@@ -49,6 +49,15 @@ impl SeededRng {
         lo + (hi - lo) * self.uniform()
     }
 
+    /// A standard normal draw by the Box–Muller transform, one draw per two uniforms (the sine
+    /// half is discarded, so every draw consumes exactly two `next_u64`):
+    /// `√(−2 ln(1 − U₁)) · cos(2π U₂)`, `U₁, U₂` uniform in `[0, 1)` (`1 − U₁ > 0`).
+    pub fn normal(&mut self) -> f64 {
+        let u1 = 1.0 - self.uniform();
+        let u2 = self.uniform();
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
     /// An independent generator for stream `k` derived from this seed (used to give each
     /// parallel task its own reproducible stream).
     pub fn fork(seed: u64, k: u64) -> Self {

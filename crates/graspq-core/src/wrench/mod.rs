@@ -8,6 +8,8 @@
 //!   the inner polytope `inscribed_radius` from an `initial_simplex`, the KKT Newton polish
 //!   `active_set`, the `coaxial` slice; see `docs/design.md`).
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
+//! * [`min_friction`] — the minimal friction `μ*` for force closure; [`robust_quality`] — Monte
+//!   Carlo statistics of `d` under contact noise.
 //! * [`names`] — the names of contact kinds, criteria and cones (`FromStr`/`Display`).
 //! * [`zq_cuboid`] — ZQ Example 1's cuboid grasp.
 //!
@@ -48,6 +50,7 @@ pub(crate) mod nearest_point;
 mod physical;
 pub(crate) mod polish;
 pub(crate) mod ray_exit;
+pub mod robust_quality;
 pub mod support;
 pub mod zq_cuboid;
 
@@ -64,5 +67,9 @@ pub use min_friction::{
     FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,
 };
 pub use names::ContactKind;
+pub use robust_quality::{
+    Noise, RobustQuality, WILSON_Z, robust_quality_batch, robust_quality_batch_with,
+    wilson_interval,
+};
 pub use support::Cone;
 pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};
