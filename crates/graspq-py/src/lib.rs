@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 mod convert;
 mod errors;
 mod fixture;
+mod friction;
 mod legacy;
 mod mesh;
 mod primitive;
@@ -22,6 +23,7 @@ fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
     fixture::register(m)?;
+    friction::register(m)?;
     mesh::register(m)?;
     primitive::register(m)?;
     score::register(m)?;

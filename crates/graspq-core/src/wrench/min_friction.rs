@@ -293,8 +293,8 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
     // μ = 0: a separating direction starts the iteration; otherwise the grasp is force
     // closure without friction (μ* = 0) or on the boundary there.
     let (mut lower, mut u) = match separate(cols, 0.0, &vec![1.0; cols.len()]) {
-        (Some(u), it) => {
-            iterations += usize::from(it > 0);
+        (Some(u), _) => {
+            iterations += 1;
             (ratio(cols, &u).max(0.0), u)
         }
         (None, _) => {

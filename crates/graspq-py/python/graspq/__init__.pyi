@@ -258,6 +258,8 @@ class Grasp:
     def length_scale(self) -> float: ...
     @property
     def torque_origin(self) -> _NDArrayF: ...
+    def min_friction(self) -> float: ...
+    def min_friction_interval(self) -> tuple[float, float, bool]: ...
 
 @overload
 def distance_batch(
@@ -308,6 +310,69 @@ def distance_batch(
     return_u: bool = False,
     tol: Optional[float] = None,
 ) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF]]: ...
+
+# ---- minimal friction and robust quality
+def min_friction_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    threads: Optional[int] = None,
+) -> _NDArrayF: ...
+@final
+class RobustQuality:
+    """Monte Carlo statistics of the distance under contact noise (docs/robust.md)."""
+    @property
+    def p_force_closure(self) -> float: ...
+    @property
+    def p_interval(self) -> tuple[float, float]: ...
+    @property
+    def mean(self) -> float: ...
+    @property
+    def std(self) -> float: ...
+    @property
+    def quantiles(self) -> _NDArrayF: ...
+    @property
+    def samples(self) -> int: ...
+    @property
+    def values(self) -> _NDArrayF: ...
+
+def robust_quality(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = 100,
+    seed: int = 0,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Mesh] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+) -> RobustQuality: ...
+def robust_quality_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = 100,
+    seed: int = 0,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Mesh] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+) -> list[RobustQuality]: ...
 
 # ---- fixture
 @final

@@ -1,0 +1,88 @@
+//! Criterion benches of issue 15's minimal friction `μ*` and robust quality against one
+//! distance of the same grasp: a 4-contact PCwF grasp (μ = 0.5, points on the unit sphere,
+//! inward normals tilted at random), the single `W_c^1` distance (default options), `μ*`, and
+//! the robust quality with 100 samples on one thread. The performance targets are
+//! `μ* ≤ 20` and `100 samples ≤ 100` single distances' time.
+use criterion::{Criterion, criterion_group, criterion_main};
+use graspq::control::Control;
+use graspq::wrench::Criterion as Crit;
+use graspq::wrench::*;
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use std::hint::black_box;
+
+fn grasps(count: usize, m: usize) -> Vec<SpatialGrasp> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15);
+    let mut unit = |s: f64| {
+        let v = Vector3::new(
+            rng.random::<f64>() - 0.5,
+            rng.random::<f64>() - 0.5,
+            rng.random::<f64>() - 0.5,
+        );
+        s * v / v.norm().max(1e-3)
+    };
+    let mut out = vec![];
+    while out.len() < count {
+        let cs: Vec<SpatialContact> = (0..m)
+            .map(|_| {
+                let p = unit(1.0);
+                let n = (-p + unit(0.4)).normalize();
+                SpatialContact::pcwf(p, n, 0.5).unwrap()
+            })
+            .collect();
+        let g = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap();
+        // force-closure grasps with a finite μ*, as a planner would label them
+        if g.distance(Crit::W1).force_closure && g.min_friction().mu.is_finite() {
+            out.push(g);
+        }
+    }
+    out
+}
+
+fn friction(c: &mut Criterion) {
+    let gs = grasps(8, 4);
+    let mut group = c.benchmark_group("friction_m4");
+    group.bench_function("distance_w1", |b| {
+        b.iter(|| {
+            for g in &gs {
+                black_box(g.distance(Crit::W1));
+            }
+        })
+    });
+    group.bench_function("min_friction", |b| {
+        b.iter(|| {
+            for g in &gs {
+                black_box(g.min_friction());
+            }
+        })
+    });
+    let noise = Noise {
+        position_sigma: 0.01,
+        normal_sigma: 0.05,
+        mu_sigma: 0.05,
+        samples: 100,
+        seed: 1,
+    };
+    group.sample_size(10);
+    group.bench_function("robust_quality_100_samples_1_thread", |b| {
+        b.iter(|| {
+            for g in &gs {
+                black_box(
+                    g.robust_quality(
+                        Crit::W1,
+                        &DistanceOptions::default(),
+                        &noise,
+                        None,
+                        Some(1),
+                        &Control::default(),
+                    )
+                    .unwrap(),
+                );
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, friction);
+criterion_main!(benches);

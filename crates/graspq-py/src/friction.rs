@@ -1,0 +1,321 @@
+//! Bindings of the minimal friction `μ*` (`wrench::min_friction`) and the robust quality
+//! (`wrench::robust_quality`): `Grasp.min_friction()`, `min_friction_batch`, `robust_quality`,
+//! `robust_quality_batch` and the `RobustQuality` result.
+use crate::convert::{Int, dense, opt_count, shape_error, vec1, vector};
+use crate::errors::py;
+use crate::mesh::PyMesh;
+use crate::run::interruptible;
+use crate::wrench::{AnyGrasp, PyGrasp, batch3, opts};
+use graspq_core::wrench as w;
+use numpy::PyArray1;
+use pyo3::prelude::*;
+
+#[pymethods]
+impl PyGrasp {
+    /// The minimal friction coefficient `μ*` for force closure (every frictional contact at the
+    /// same `μ`, `μ_s` kept): `inf` where no `μ` suffices, `0` where the grasp is force closure
+    /// without friction. The value is the certified lower bound (see `min_friction_interval`).
+    fn min_friction(&self, py_: Python<'_>) -> f64 {
+        self.min_friction_result(py_).mu
+    }
+
+    /// `(lower, upper, certified)`: the grasp is not force closure at `lower` and is at `upper`;
+    /// `certified` when `upper/lower − 1 ≤ 1e−9`.
+    fn min_friction_interval(&self, py_: Python<'_>) -> (f64, f64, bool) {
+        let r = self.min_friction_result(py_);
+        (r.lower, r.upper, r.certified)
+    }
+}
+
+impl PyGrasp {
+    fn min_friction_result(&self, py_: Python<'_>) -> w::MinFriction {
+        py_.detach(|| match &self.inner {
+            AnyGrasp::Spatial(g) => g.min_friction(),
+            AnyGrasp::Planar(g) => g.min_friction(),
+        })
+    }
+}
+
+/// Points and normals `(B, m, dim)` (or `(m, dim)` for one grasp when `single`), checked alike.
+fn arrays(
+    points: &Bound<'_, PyAny>,
+    normals: &Bound<'_, PyAny>,
+    single: bool,
+) -> PyResult<(usize, usize, usize, Vec<f64>, Vec<f64>)> {
+    let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
+        if single {
+            let a = dense(obj)?;
+            if a.shape.len() != 2 || !(a.shape[1] == 2 || a.shape[1] == 3) {
+                return Err(shape_error(item, "(m, 3) or (m, 2)", &a.shape));
+            }
+            Ok((1, a.shape[0], a.shape[1], a.data))
+        } else {
+            batch3(obj, item)
+        }
+    };
+    let (b, m, dim, p) = get(points, "points")?;
+    let (b2, m2, dim2, n) = get(normals, "normals")?;
+    if (b2, m2, dim2) != (b, m, dim) {
+        return Err(shape_error(
+            "normals",
+            "the shape of points",
+            &[b2, m2, dim2],
+        ));
+    }
+    Ok((b, m, dim, p, n))
+}
+
+fn mu_s_of(mu_s: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
+    Ok(match mu_s {
+        Some(v) => dense(v)?.data,
+        None => vec![0.0],
+    })
+}
+
+/// `μ*` for every grasp of a batch (`points`, `normals` `(B, m, 3)` or `(B, m, 2)`, one contact
+/// model): `(B,)` values, `inf` where no `μ` suffices. The GIL is released, the work runs on
+/// rayon (`threads` = a local pool, None = all cores), Ctrl-C interrupts it.
+#[pyfunction]
+#[pyo3(signature = (points, normals, contact="pcwf", mu_s=None, threads=None))]
+fn min_friction_batch<'py>(
+    py_: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    normals: &Bound<'py, PyAny>,
+    contact: &str,
+    mu_s: Option<&Bound<'py, PyAny>>,
+    threads: Option<Int>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (b, m, dim, p, n) = arrays(points, normals, false)?;
+    let mu_s = mu_s_of(mu_s)?;
+    let spec = w::FrictionBatchSpec {
+        dim,
+        grasps: b,
+        contacts: m,
+        points: &p,
+        normals: &n,
+        tangents: None,
+        contact: py(contact.parse())?,
+        mu_s: &mu_s,
+    };
+    let threads = opt_count(threads, "threads")?;
+    let r = py(interruptible(py_, |c| {
+        w::min_friction_batch_with(&spec, threads, c)
+    })?)?;
+    Ok(vec1(py_, r.iter().map(|x| x.mu).collect()))
+}
+
+/// Monte Carlo statistics of the distance `d` under contact noise (`docs/robust.md`).
+#[pyclass(frozen, name = "RobustQuality", module = "graspq")]
+pub struct PyRobustQuality {
+    inner: w::RobustQuality,
+}
+
+#[pymethods]
+impl PyRobustQuality {
+    /// Fraction of the samples that are force closure.
+    #[getter]
+    fn p_force_closure(&self) -> f64 {
+        self.inner.p_force_closure
+    }
+    /// The 95 % Wilson score interval of `p_force_closure`.
+    #[getter]
+    fn p_interval(&self) -> (f64, f64) {
+        self.inner.p_interval
+    }
+    /// Mean of `d`.
+    #[getter]
+    fn mean(&self) -> f64 {
+        self.inner.mean
+    }
+    /// Sample standard deviation of `d` (`ddof=1`).
+    #[getter]
+    fn std(&self) -> f64 {
+        self.inner.std
+    }
+    /// Quantiles of `d` at 5, 25, 50, 75, 95 % (numpy's "linear"), shape `(5,)`.
+    #[getter]
+    fn quantiles<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec1(py_, self.inner.quantiles.to_vec())
+    }
+    /// Number of samples.
+    #[getter]
+    fn samples(&self) -> usize {
+        self.inner.samples
+    }
+    /// Each sample's `d`, shape `(samples,)`.
+    #[getter]
+    fn values<'py>(&self, py_: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec1(py_, self.inner.values.clone())
+    }
+    fn __repr__(&self) -> String {
+        let r = &self.inner;
+        format!(
+            "RobustQuality(p_force_closure={}, p_interval=({}, {}), mean={}, std={}, samples={})",
+            r.p_force_closure, r.p_interval.0, r.p_interval.1, r.mean, r.std, r.samples
+        )
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn robust<'py>(
+    py_: Python<'py>,
+    single: bool,
+    points: &Bound<'py, PyAny>,
+    normals: &Bound<'py, PyAny>,
+    mu: &Bound<'py, PyAny>,
+    criterion: &str,
+    contact: &str,
+    mu_s: Option<&Bound<'py, PyAny>>,
+    noise: w::Noise,
+    torque_origin: Option<&Bound<'py, PyAny>>,
+    length_scale: Option<f64>,
+    object: Option<PyRef<'py, PyMesh>>,
+    tol: Option<f64>,
+    threads: Option<Int>,
+) -> PyResult<Vec<w::RobustQuality>> {
+    let (b, m, dim, p, n) = arrays(points, normals, single)?;
+    let mu = dense(mu)?.data;
+    let mu_s = mu_s_of(mu_s)?;
+    let origin = match torque_origin {
+        Some(o) => Some(vector(o, "torque_origin", Some(dim))?),
+        None => None,
+    };
+    let spec = w::BatchSpec {
+        dim,
+        grasps: b,
+        contacts: m,
+        points: &p,
+        normals: &n,
+        tangents: None,
+        mu: &mu,
+        mu_s: &mu_s,
+        contact: py(contact.parse())?,
+        torque_origin: origin.as_deref(),
+        length_scale,
+        criterion: py(criterion.parse())?,
+        options: opts(None, tol)?,
+    };
+    let threads = opt_count(threads, "threads")?;
+    let mesh = object.as_ref().map(|o| &o.inner);
+    py(interruptible(py_, |c| {
+        w::robust_quality_batch_with(&spec, &noise, mesh, threads, c)
+    })?)
+}
+
+fn noise_of(
+    position_sigma: f64,
+    normal_sigma: f64,
+    mu_sigma: f64,
+    samples: Int,
+    seed: Int,
+) -> PyResult<w::Noise> {
+    Ok(w::Noise {
+        position_sigma,
+        normal_sigma,
+        mu_sigma,
+        samples: samples.count("samples")?,
+        seed: seed.seed("seed")?,
+    })
+}
+
+/// Robust quality of one grasp (`points`, `normals` `(m, 3)` or `(m, 2)`, friction `mu`, one
+/// contact model): the probability of force closure with its 95 % Wilson interval and the
+/// mean, std and quantiles of `d` over `samples` perturbed copies (`docs/robust.md`). `object`
+/// (a `Mesh`) re-projects perturbed points onto its surface. Seeded: the same `seed` gives the
+/// same bits whatever `threads`.
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, position_sigma=0.0, normal_sigma=0.0, mu_sigma=0.0, samples=Int::from(100), seed=Int::from(0), torque_origin=None, length_scale=None, object=None, tol=None, threads=None))]
+#[allow(clippy::too_many_arguments)]
+fn robust_quality<'py>(
+    py_: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    normals: &Bound<'py, PyAny>,
+    mu: &Bound<'py, PyAny>,
+    criterion: &str,
+    contact: &str,
+    mu_s: Option<&Bound<'py, PyAny>>,
+    position_sigma: f64,
+    normal_sigma: f64,
+    mu_sigma: f64,
+    samples: Int,
+    seed: Int,
+    torque_origin: Option<&Bound<'py, PyAny>>,
+    length_scale: Option<f64>,
+    object: Option<PyRef<'py, PyMesh>>,
+    tol: Option<f64>,
+    threads: Option<Int>,
+) -> PyResult<PyRobustQuality> {
+    let noise = noise_of(position_sigma, normal_sigma, mu_sigma, samples, seed)?;
+    let mut r = robust(
+        py_,
+        true,
+        points,
+        normals,
+        mu,
+        criterion,
+        contact,
+        mu_s,
+        noise,
+        torque_origin,
+        length_scale,
+        object,
+        tol,
+        threads,
+    )?;
+    Ok(PyRobustQuality { inner: r.remove(0) })
+}
+
+/// [`robust_quality`] for a batch (`points`, `normals` `(B, m, 3)` or `(B, m, 2)`, `mu` as in
+/// `distance_batch`): a list of `RobustQuality`, every grasp with the same seeded streams.
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, position_sigma=0.0, normal_sigma=0.0, mu_sigma=0.0, samples=Int::from(100), seed=Int::from(0), torque_origin=None, length_scale=None, object=None, tol=None, threads=None))]
+#[allow(clippy::too_many_arguments)]
+fn robust_quality_batch<'py>(
+    py_: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    normals: &Bound<'py, PyAny>,
+    mu: &Bound<'py, PyAny>,
+    criterion: &str,
+    contact: &str,
+    mu_s: Option<&Bound<'py, PyAny>>,
+    position_sigma: f64,
+    normal_sigma: f64,
+    mu_sigma: f64,
+    samples: Int,
+    seed: Int,
+    torque_origin: Option<&Bound<'py, PyAny>>,
+    length_scale: Option<f64>,
+    object: Option<PyRef<'py, PyMesh>>,
+    tol: Option<f64>,
+    threads: Option<Int>,
+) -> PyResult<Vec<PyRobustQuality>> {
+    let noise = noise_of(position_sigma, normal_sigma, mu_sigma, samples, seed)?;
+    let r = robust(
+        py_,
+        false,
+        points,
+        normals,
+        mu,
+        criterion,
+        contact,
+        mu_s,
+        noise,
+        torque_origin,
+        length_scale,
+        object,
+        tol,
+        threads,
+    )?;
+    Ok(r.into_iter()
+        .map(|inner| PyRobustQuality { inner })
+        .collect())
+}
+
+/// Adds the friction and robust-quality classes and functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyRobustQuality>()?;
+    m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(robust_quality, m)?)?;
+    m.add_function(wrap_pyfunction!(robust_quality_batch, m)?)?;
+    Ok(())
+}
