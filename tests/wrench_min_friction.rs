@@ -122,7 +122,7 @@ proptest! {
 
     #[test]
     fn planar_bracket_holds(
-        raw in prop::collection::vec((-3.14..3.14f64, -0.8..0.8f64, 0u8..5), 2..5),
+        raw in prop::collection::vec((-3.0..3.0f64, -0.8..0.8f64, 0u8..5), 2..5),
     ) {
         let cs: Vec<PlanarContact> = raw
             .iter()

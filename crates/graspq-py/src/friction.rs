@@ -36,12 +36,11 @@ impl PyGrasp {
     }
 }
 
+/// `(B, m, dim, points, normals)`, flat row-major.
+type Arrays = (usize, usize, usize, Vec<f64>, Vec<f64>);
+
 /// Points and normals `(B, m, dim)` (or `(m, dim)` for one grasp when `single`), checked alike.
-fn arrays(
-    points: &Bound<'_, PyAny>,
-    normals: &Bound<'_, PyAny>,
-    single: bool,
-) -> PyResult<(usize, usize, usize, Vec<f64>, Vec<f64>)> {
+fn arrays(points: &Bound<'_, PyAny>, normals: &Bound<'_, PyAny>, single: bool) -> PyResult<Arrays> {
     let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
         if single {
             let a = dense(obj)?;

@@ -316,7 +316,7 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
             let (next, _) = separate(cols, lower, &weights(cols, &u));
             let Some(v) = next else { break };
             let r = ratio(cols, &v);
-            if !(r > lower) {
+            if r.is_nan() || r <= lower {
                 break;
             }
             let stalled = r <= lower * (1.0 + 1e-13);
