@@ -11,6 +11,7 @@ mod convert;
 mod errors;
 mod fixture;
 mod forces;
+mod friction;
 mod legacy;
 mod mesh;
 mod primitive;
@@ -28,6 +29,7 @@ fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     fixture::register(m)?;
     forces::register(m)?;
+    friction::register(m)?;
     mesh::register(m)?;
     primitive::register(m)?;
     score::register(m)?;

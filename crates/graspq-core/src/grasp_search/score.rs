@@ -178,7 +178,11 @@ mod singular_tests {
         let mut seen = 0;
         for k in 0..200 {
             let a = 0.37 * k as f64;
-            let e = Vector3::new(a.cos() * (0.3 * a).sin(), a.sin() * (0.3 * a).sin(), (0.3 * a).cos());
+            let e = Vector3::new(
+                a.cos() * (0.3 * a).sin(),
+                a.sin() * (0.3 * a).sin(),
+                (0.3 * a).cos(),
+            );
             let c = Vector3::new(0.01 * (k % 7) as f64, -0.02, 0.003 * (k % 5) as f64);
             let contacts = [
                 SpatialContact::pcwf(c + e, -e, 0.5).unwrap(),

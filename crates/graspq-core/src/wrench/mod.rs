@@ -9,6 +9,8 @@
 //!   `active_set`, the `coaxial` slice; see `docs/design.md`).
 //! * [`grasp`] — the user-facing spatial and planar grasp API, [`classic`] metrics, [`batch`].
 //! * [`forces`] — ray shooting `t(w)` and the least contact forces balancing a load (SOCPs).
+//! * [`min_friction`] — the minimal friction `μ*` for force closure; [`robust_quality`] — Monte
+//!   Carlo statistics of `d` under contact noise.
 //! * [`names`] — the names of contact kinds, criteria and cones (`FromStr`/`Display`).
 //! * [`zq_cuboid`] — ZQ Example 1's cuboid grasp.
 //!
@@ -44,12 +46,14 @@ mod initial_simplex;
 mod inner_hull;
 pub(crate) mod inscribed_radius;
 pub(crate) mod linalg;
+pub mod min_friction;
 pub mod names;
 pub(crate) mod nearest_point;
 mod physical;
 pub(crate) mod polish;
 mod preimage;
 pub(crate) mod ray_exit;
+pub mod robust_quality;
 pub mod support;
 mod support_map;
 pub mod task_scale;
@@ -65,7 +69,14 @@ pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use forces::{ContactForces, ForceObjective, Ray};
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
+pub use min_friction::{
+    FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,
+};
 pub use names::ContactKind;
+pub use robust_quality::{
+    Noise, RobustQuality, WILSON_Z, robust_quality_batch, robust_quality_batch_with,
+    wilson_interval,
+};
 pub use support::Cone;
 pub use task_scale::{TaskScale, TaskWorst};
 pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};

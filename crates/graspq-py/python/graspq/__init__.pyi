@@ -36,6 +36,7 @@ __all__ = [
     "PrincipalStiffness",
     "Ray",
     "ResourceLimitError",
+    "RobustQuality",
     "Score",
     "ScoreBatch",
     "SearchResult",
@@ -50,9 +51,12 @@ __all__ = [
     "frictionless_stiffness",
     "hertz_stiffness",
     "max_deflection",
+    "min_friction_batch",
     "optimal_fixture",
     "optimize_grasp",
     "principal_stiffness",
+    "robust_quality",
+    "robust_quality_batch",
     "score",
     "score_batch",
     "spring_stiffness",
@@ -262,6 +266,8 @@ class Grasp:
     def length_scale(self) -> float: ...
     @property
     def torque_origin(self) -> _NDArrayF: ...
+    def min_friction(self) -> float: ...
+    def min_friction_interval(self) -> tuple[float, float, bool]: ...
     def ray(
         self, w: _ArrayLike, about: Optional[_ArrayLike] = None, criterion: _Criterion = "w1"
     ) -> Ray: ...
@@ -372,6 +378,69 @@ def distance_batch(
     tol: Optional[float] = None,
     threshold: Optional[float] = None,
 ) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF]]: ...
+
+# ---- minimal friction and robust quality
+def min_friction_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    threads: Optional[int] = None,
+) -> _NDArrayF: ...
+@final
+class RobustQuality:
+    """Monte Carlo statistics of the distance under contact noise (docs/robust.md)."""
+    @property
+    def p_force_closure(self) -> float: ...
+    @property
+    def p_interval(self) -> tuple[float, float]: ...
+    @property
+    def mean(self) -> float: ...
+    @property
+    def std(self) -> float: ...
+    @property
+    def quantiles(self) -> _NDArrayF: ...
+    @property
+    def samples(self) -> int: ...
+    @property
+    def values(self) -> _NDArrayF: ...
+
+def robust_quality(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = ...,
+    seed: int = ...,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Mesh] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+) -> RobustQuality: ...
+def robust_quality_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    mu: _ArrayLike,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = None,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = ...,
+    seed: int = ...,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Mesh] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+) -> list[RobustQuality]: ...
 
 # ---- fixture
 @final
