@@ -26,6 +26,30 @@ pub struct LoadArgs {
     /// λ·S inside the grasp's wrench set, per criterion.
     #[arg(long)]
     pub task: Option<PathBuf>,
+    /// μ*: the least friction coefficient at which the grasp is force closure (every frictional
+    /// contact at μ*, μ_s kept), with its certified interval.
+    #[arg(long)]
+    pub min_friction: bool,
+    /// Robust quality: d over seeded perturbed copies of the grasp (each point moved by
+    /// N(0, σ_p²) per coordinate, each normal tilted by σ_n, one μ + N(0, σ_μ²) per sample):
+    /// probability of force closure with its 95 % Wilson interval, mean, std, quantiles.
+    #[arg(long)]
+    pub robust: bool,
+    /// Samples of --robust.
+    #[arg(long, default_value_t = 100)]
+    pub samples: usize,
+    /// Seed of --robust (the same seed gives the same samples whatever the thread count).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// σ_p of --robust, in the contacts' length unit.
+    #[arg(long, default_value_t = 0.0)]
+    pub position_sigma: f64,
+    /// σ_n of --robust (radians, to first order).
+    #[arg(long, default_value_t = 0.0)]
+    pub normal_sigma: f64,
+    /// σ_μ of --robust.
+    #[arg(long, default_value_t = 0.0)]
+    pub mu_sigma: f64,
 }
 
 /// A task file (`--task`).
@@ -81,6 +105,15 @@ pub trait LoadGrasp<const D: usize, const N: usize> {
         c: w::Criterion,
         o: &w::DistanceOptions,
     ) -> graspq_core::Result<w::TaskScale<D>>;
+    /// `μ*` and its interval.
+    fn min_friction_of(&self) -> w::MinFriction;
+    /// Robust quality of one criterion.
+    fn robust_of(
+        &self,
+        c: w::Criterion,
+        o: &w::DistanceOptions,
+        noise: &w::Noise,
+    ) -> graspq_core::Result<w::RobustQuality>;
     /// The scale of a polytope.
     fn polytope_of(
         &self,
@@ -128,6 +161,17 @@ macro_rules! load_grasp {
             ) -> graspq_core::Result<w::TaskScale<$d>> {
                 self.task_scale_ellipsoid(t, about, c, o)
             }
+            fn min_friction_of(&self) -> w::MinFriction {
+                self.min_friction()
+            }
+            fn robust_of(
+                &self,
+                c: w::Criterion,
+                o: &w::DistanceOptions,
+                noise: &w::Noise,
+            ) -> graspq_core::Result<w::RobustQuality> {
+                Robust::robust(self, c, o, noise)
+            }
             fn polytope_of(
                 &self,
                 ws: &[[f64; $d]],
@@ -142,6 +186,39 @@ macro_rules! load_grasp {
 }
 load_grasp!(w::SpatialGrasp, 6, 3);
 load_grasp!(w::PlanarGrasp, 3, 2);
+
+impl Robust for w::SpatialGrasp {
+    fn robust(
+        &self,
+        c: w::Criterion,
+        o: &w::DistanceOptions,
+        noise: &w::Noise,
+    ) -> graspq_core::Result<w::RobustQuality> {
+        self.robust_quality(c, o, noise, None, None, &Default::default())
+    }
+}
+
+impl Robust for w::PlanarGrasp {
+    fn robust(
+        &self,
+        c: w::Criterion,
+        o: &w::DistanceOptions,
+        noise: &w::Noise,
+    ) -> graspq_core::Result<w::RobustQuality> {
+        self.robust_quality(c, o, noise, None, &Default::default())
+    }
+}
+
+/// The two robust-quality signatures (spatial takes an object) behind one call.
+pub trait Robust {
+    /// Robust quality without an object, on all cores.
+    fn robust(
+        &self,
+        c: w::Criterion,
+        o: &w::DistanceOptions,
+        noise: &w::Noise,
+    ) -> graspq_core::Result<w::RobustQuality>;
+}
 
 /// The load measures `args` ask for, on `g` with `criteria`.
 pub fn measures<const D: usize, const N: usize>(
@@ -240,6 +317,56 @@ pub fn measures<const D: usize, const N: usize>(
             );
         }
         rep.json.push(("task", Value::from(rows)));
+    }
+    if args.min_friction {
+        let f = g.min_friction_of();
+        rep.lines.push(format!(
+            "least friction for force closure: mu* = {} in [{}, {}]{}",
+            f.mu,
+            f.lower,
+            f.upper,
+            if f.certified {
+                ""
+            } else {
+                " (interval wider than 1e-9 relative)"
+            }
+        ));
+        let num = |x: f64| {
+            if x.is_finite() {
+                Value::from(x)
+            } else {
+                Value::from("inf")
+            }
+        };
+        rep.json.push((
+            "min_friction",
+            json!({"mu": num(f.mu), "lower": num(f.lower), "upper": num(f.upper),
+                   "certified": f.certified}),
+        ));
+    }
+    if args.robust {
+        let noise = w::Noise {
+            position_sigma: args.position_sigma,
+            normal_sigma: args.normal_sigma,
+            mu_sigma: args.mu_sigma,
+            samples: args.samples,
+            seed: args.seed,
+        };
+        noise.validate().flags()?;
+        let mut rows = Vec::new();
+        for &c in criteria {
+            let r = g.robust_of(c, opts, &noise).flags()?;
+            rep.lines.push(format!(
+                "robust quality, {c}: P(force closure) = {:.4} [{:.4}, {:.4}], d mean {:.6} std {:.6}, median {:.6} ({} samples)",
+                r.p_force_closure, r.p_interval.0, r.p_interval.1, r.mean, r.std, r.quantiles[2], r.samples
+            ));
+            rows.push(
+                json!({"criterion": c.to_string(), "p_force_closure": r.p_force_closure,
+                             "p_interval": [r.p_interval.0, r.p_interval.1], "mean": r.mean,
+                             "std": r.std, "quantiles": r.quantiles, "samples": r.samples}),
+            );
+        }
+        rep.json.push(("robust", Value::from(rows)));
     }
     Ok(rep)
 }

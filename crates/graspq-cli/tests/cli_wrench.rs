@@ -502,3 +502,82 @@ fn eval_task_ellipsoid_and_polytope() {
     );
     assert!(err.contains("ellipsoid") && err.contains("(6, k)"), "{err}");
 }
+
+#[test]
+fn eval_min_friction_and_robust_quality() {
+    // a planar pinch whose normals are tilted by θ from the line joining the fingers: μ* = tan θ
+    let th: f64 = 0.3;
+    let f = scratch("friction").join("tilted.json");
+    std::fs::write(
+        &f,
+        format!(
+            r#"{{"model": "pcwf", "mu": 0.5, "contacts": [
+                {{"point": [1, 0], "normal": [{c}, {s}]}}, {{"point": [-1, 0], "normal": [{nc}, {s}]}}]}}"#,
+            c = -th.cos(),
+            nc = th.cos(),
+            s = th.sin()
+        ),
+    )
+    .unwrap();
+    let v = json(
+        graspq()
+            .arg("eval")
+            .arg(&f)
+            .args(["--json", "--min-friction"]),
+    );
+    let mu = v["min_friction"]["mu"].as_f64().unwrap();
+    assert!((mu - th.tan()).abs() < 1e-8 * th.tan(), "{mu}");
+    assert!(v["min_friction"]["certified"].as_bool().unwrap());
+    // robust quality: zero noise is the nominal grasp; noise is reproducible by seed
+    let nominal = v["distances"][0]["d"].as_f64().unwrap();
+    let v = json(
+        graspq()
+            .arg("eval")
+            .arg(&f)
+            .args(["--json", "--robust", "--samples", "16"]),
+    );
+    let r = &v["robust"][0];
+    assert_eq!(r["samples"], 16);
+    assert_eq!(r["mean"].as_f64().unwrap(), nominal);
+    assert_eq!(r["p_force_closure"].as_f64().unwrap(), 1.0);
+    let noisy = |seed: &str| {
+        json(graspq().arg("eval").arg(&f).args([
+            "--json",
+            "--robust",
+            "--samples",
+            "40",
+            "--seed",
+            seed,
+            "--position-sigma",
+            "0.05",
+            "--normal-sigma",
+            "0.2",
+            "--mu-sigma",
+            "0.1",
+        ]))["robust"][0]
+            .clone()
+    };
+    let (a, b) = (noisy("3"), noisy("3"));
+    assert_eq!(a, b);
+    let p = a["p_force_closure"].as_f64().unwrap();
+    assert!(p > 0.0 && p < 1.0, "{a}");
+    let table =
+        ok(graspq()
+            .arg("eval")
+            .arg(&f)
+            .args(["--min-friction", "--robust", "--samples", "8"]));
+    assert!(
+        table.contains("mu* = 0.3093") && table.contains("P(force closure) = 1.0000"),
+        "{table}"
+    );
+    let err = fails(
+        graspq()
+            .arg("eval")
+            .arg(&f)
+            .args(["--robust", "--normal-sigma=-1"]),
+    );
+    assert!(
+        err.contains("--normal-sigma") && err.contains(">= 0"),
+        "{err}"
+    );
+}
