@@ -178,8 +178,10 @@ fn separate<const D: usize>(
 /// The verdict of a full distance: `Some(true)` certified force closure (`bound < 0`),
 /// `Some(false)` with a witness `u` (`d ≥ 0` attained), `None` undecided.
 fn closure<const D: usize>(cols: &[ContactColumns<D>]) -> (Option<bool>, [f64; D]) {
+    // only the sign is asked: stop as soon as [d, bound] excludes zero
     let opts = DistanceOptions {
         tol: 0.5,
+        threshold: Some(0.0),
         ..DistanceOptions::default()
     };
     let r = distance_of(cols, Criterion::W1, &opts);
