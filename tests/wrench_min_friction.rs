@@ -31,12 +31,18 @@ fn with_mu(cs: &[SpatialContact], mu: f64) -> Vec<SpatialContact> {
 
 /// Force closure certified by the distance (ZQ eq. 36): its upper bound is negative. (Its
 /// `force_closure` flag is `d < 0`, an attained value: a few grasps within 1e-8 of the boundary
-/// have `d < 0 < bound`, which is no certificate either way.)
+/// have `d < 0 < bound`, which is no certificate either way.) Within 1e-6 of `μ*` the inner
+/// polytope needs more than the default 1000 support points, so the oracle gets 20 000.
+fn oracle() -> DistanceOptions {
+    DistanceOptions {
+        max_iter: 20_000,
+        ..DistanceOptions::audit()
+    }
+}
+
 fn fc_spatial(cs: &[SpatialContact], mu: f64) -> bool {
     let g = SpatialGrasp::new(with_mu(cs, mu), TorqueFrame::Invariant).unwrap();
-    g.distance_with(Criterion::W1, &DistanceOptions::audit())
-        .bound
-        < 0.0
+    g.distance_with(Criterion::W1, &oracle()).bound < 0.0
 }
 
 fn fc_planar(cs: &[PlanarContact], mu: f64) -> bool {
@@ -51,9 +57,7 @@ fn fc_planar(cs: &[PlanarContact], mu: f64) -> bool {
         })
         .collect();
     let g = PlanarGrasp::new(cs, TorqueFrame::Invariant).unwrap();
-    g.distance_with(Criterion::W1, &DistanceOptions::audit())
-        .bound
-        < 0.0
+    g.distance_with(Criterion::W1, &oracle()).bound < 0.0
 }
 
 /// The exact interval of the closed forms: `upper/lower − 1 ≤ 1e−9`.

@@ -1,7 +1,9 @@
 //! Small conic problems behind plain functions: the only module that imports clarabel.
 pub(crate) mod contact_forces;
 pub mod enclosing;
+pub(crate) mod max_min_step;
 pub(crate) mod section_support;
 
 pub use enclosing::{EnclosingOutcome, min_enclosing_radius_in_polygon};
+pub(crate) use max_min_step::max_min_step;
 pub(crate) use section_support::section_support;

@@ -54,12 +54,13 @@ use super::contact::ContactModel;
 use super::distance::{AUDIT_TOL, DistanceOptions, distance_of};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
 use super::inscribed_radius::{Inscribed, inscribed_radius};
-use super::linalg::dot;
+use super::linalg::{dot, norm};
 use super::names::ContactKind;
 use super::nearest_point::{Nearest, nearest_point};
 use super::support::{Cone, contact_support};
 use crate::control::Control;
 use crate::error::Result;
+use crate::solve::max_min_step;
 use rayon::prelude::*;
 
 /// The minimal friction coefficient `μ*` for force closure and its certified interval.
@@ -88,6 +89,9 @@ const DELTA: f64 = 5e-10;
 
 /// The relative steps above the lower bound at which force closure is tried, smallest first.
 const STEPS: [f64; 8] = [DELTA, 9e-10, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
+
+/// Steps of the witness polish ([`polish_witness`]).
+const POLISH_STEPS: usize = 12;
 
 /// Iteration limit of the fractional iteration (it usually stops after 3–8).
 const MAX_ROUNDS: usize = 60;
@@ -147,6 +151,100 @@ fn weights<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> Vec<f64>
         return vec![1.0; cols.len()];
     }
     p.iter().map(|&x| 1.0 / x.max(1e-3 * top)).collect()
+}
+
+/// The linear model of `r` at `u` for [`max_min_step`]: every contact's ratio `ρ_i` with its
+/// gradient (pieces), and the μ-free parts `a_i·u − μ_s|s_i·u| ≥ 0` where the ratio does not
+/// hold them (frictionless contacts, soft fingers' spin, contacts with `B_iᵀu = 0`).
+type Linear = (f64, Vec<f64>);
+fn linear_model<const D: usize>(
+    cols: &[ContactColumns<D>],
+    u: &[f64; D],
+) -> (Vec<Linear>, Vec<Linear>) {
+    let (mut pieces, mut cons) = (Vec::new(), Vec::new());
+    for c in cols {
+        let f = dot(&c.a, u);
+        let mu_s = c.model.mu_s();
+        let su = dot(&c.s, u);
+        let spin_grad: Vec<f64> = (0..D).map(|k| mu_s * su.signum() * c.s[k]).collect();
+        let p = psi(c, u);
+        if c.model == ContactModel::Fpc || p.is_nan() || p <= 1e-12 * f.abs().max(1e-300) {
+            let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
+            cons.push((f - mu_s * su.abs(), h));
+            continue;
+        }
+        let (bu, cu) = (dot(&c.b, u), dot(&c.c, u));
+        let dp: Vec<f64> = (0..D).map(|k| (bu * c.b[k] + cu * c.c[k]) / p).collect();
+        let (num, dnum): (f64, Vec<f64>) = match c.model {
+            ContactModel::Sfce { .. } => {
+                let sig = mu_s * su;
+                let n = ((f - sig.abs()) * (f + sig.abs())).max(0.0).sqrt();
+                if n.is_nan() || n <= 0.0 {
+                    let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
+                    cons.push((f - mu_s * su.abs(), h));
+                    continue;
+                }
+                (
+                    n,
+                    (0..D)
+                        .map(|k| (f * c.a[k] - sig * mu_s * c.s[k]) / n)
+                        .collect(),
+                )
+            }
+            _ => (f, c.a.to_vec()),
+        };
+        let rho = num / p;
+        let g = (0..D)
+            .map(|k| dnum[k] / p - num * dp[k] / (p * p))
+            .collect();
+        pieces.push((rho, g));
+        if c.model.is_soft() && mu_s > 0.0 {
+            let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
+            cons.push((f - mu_s * su.abs(), h));
+        }
+    }
+    (pieces, cons)
+}
+
+/// Polishes the witness `u` of the lower bound by sequential linear programming on
+/// `max_u r(u)` ([`max_min_step`], trust region on the sphere): near `μ*` the convex subproblem
+/// stops at its budget with `u` off by about `1e−8`, and `r` has a kink at its maximiser, where
+/// the linear model is exact to first order. Every accepted `u` is checked by the closed-form
+/// `r(u)`, so the lower bound stays certified whatever the steps do.
+fn polish_witness<const D: usize>(
+    cols: &[ContactColumns<D>],
+    lower: f64,
+    u: [f64; D],
+) -> (f64, [f64; D]) {
+    let (mut best, mut u) = (lower, u);
+    let mut trust = 1e-3;
+    for _ in 0..POLISH_STEPS {
+        let (pieces, cons) = linear_model(cols, &u);
+        if pieces.is_empty() {
+            break;
+        }
+        let Some((step, _)) = max_min_step(&pieces, &cons, &u, trust) else {
+            break;
+        };
+        let v: [f64; D] = std::array::from_fn(|k| u[k] + step[k]);
+        let n = norm(&v);
+        let v = v.map(|x| x / n);
+        let r = ratio(cols, &v);
+        if r > best {
+            let gain = r - best;
+            (best, u) = (r, v);
+            trust = (2.0 * trust).min(0.1);
+            if gain <= 1e-13 * best {
+                break;
+            }
+        } else {
+            trust *= 0.25;
+            if trust < 1e-13 {
+                break;
+            }
+        }
+    }
+    (best, u)
 }
 
 /// The subproblem: the maximiser of `min_i w_i q_i(u; μ)` over the unit ball when it is
@@ -326,6 +424,9 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
             if stalled {
                 break;
             }
+        }
+        if lower > 0.0 && lower.is_finite() {
+            (lower, u) = polish_witness(cols, lower, u);
         }
         // the certificate above it: a polytope of support points inside W_c^1(hi) that holds
         // the origin in its interior, at the smallest step that shows it
