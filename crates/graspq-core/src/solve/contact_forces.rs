@@ -48,6 +48,16 @@ pub(crate) enum NormalBound {
     Each,
 }
 
+impl NormalBound {
+    /// The bound of a criterion: `Σ f_n ≤ 1` for `W_c^1`, every `f_n ≤ 1` for `W_c^M`.
+    pub(crate) fn of(criterion: crate::wrench::Criterion) -> Self {
+        match criterion {
+            crate::wrench::Criterion::W1 => NormalBound::Sum,
+            crate::wrench::Criterion::WM => NormalBound::Each,
+        }
+    }
+}
+
 /// What the balance minimises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum BalanceObjective {

@@ -38,11 +38,7 @@ pub(crate) fn section_support<const D: usize>(
             }
         }
     }
-    let bound = match criterion {
-        Criterion::W1 => NormalBound::Sum,
-        Criterion::WM => NormalBound::Each,
-    };
-    m.bound_normals(&layouts, bound);
+    m.bound_normals(&layouts, NormalBound::of(criterion));
     let mut q = vec![0.0; m.n];
     for (qj, &yj) in q[v0..].iter_mut().zip(y) {
         *qj = -yj;

@@ -99,7 +99,7 @@ pub struct ContactForces<P> {
 }
 
 /// `w` must be finite and nonzero (`item` names it in the error).
-fn check_wrench(item: &str, w: &[f64], nonzero: bool) -> Result<()> {
+pub(super) fn check_wrench(item: &str, w: &[f64], nonzero: bool) -> Result<()> {
     if let Some(i) = w.iter().position(|x| !x.is_finite()) {
         return Err(GraspqError::NonFinite {
             item: item.into(),
@@ -132,13 +132,6 @@ fn forces_of<const D: usize, const F: usize>(
             })
         })
         .collect()
-}
-
-fn bound_of(criterion: Criterion) -> NormalBound {
-    match criterion {
-        Criterion::W1 => NormalBound::Sum,
-        Criterion::WM => NormalBound::Each,
-    }
 }
 
 fn objective_of(objective: ForceObjective) -> BalanceObjective {
@@ -188,7 +181,7 @@ impl SpatialGrasp {
     ) -> Result<Ray<Vector3<f64>>> {
         check_wrench("w", w, true)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector3::zeros))?;
-        let ans = ray(&cols, 3, w, bound_of(criterion));
+        let ans = ray(&cols, 3, w, NormalBound::of(criterion));
         Ok(ray_result(&cols, ans))
     }
 
@@ -220,7 +213,7 @@ impl PlanarGrasp {
     ) -> Result<Ray<Vector2<f64>>> {
         check_wrench("w", w, true)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector2::zeros))?;
-        let ans = ray(&cols, 2, w, bound_of(criterion));
+        let ans = ray(&cols, 2, w, NormalBound::of(criterion));
         Ok(ray_result(&cols, ans))
     }
 

@@ -16,9 +16,11 @@
 //!   `λ w_k ∈ W`, and `λ = min_k t(w_k)`, the rays of [`super::forces`].
 use super::aggregate::Criterion;
 use super::distance::{DistanceOptions, distance_of_linear_image};
+use super::forces::check_wrench;
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use super::preimage::section_radius;
 use crate::error::{GraspqError, Result};
+use crate::solve::contact_forces::{NormalBound, ray};
 use nalgebra::{DMatrix, SVector, Vector2, Vector3};
 
 /// What limits the scale: the worst direction of an ellipsoid or the worst vertex of a polytope.
@@ -137,11 +139,14 @@ fn ellipsoid_scale<const D: usize>(
     })
 }
 
-/// `λ = min_k t(w_k)` from the rays (module docs); `ray(w)` returns `(t, gap, solved)`.
+/// `λ = min_k t(w_k)`, the rays of [`super::forces`] on one set of physical columns (module
+/// docs); `force_rows` is 3 (spatial) or 2 (planar).
 fn polytope_scale<const D: usize>(
+    cols: &[ContactColumns<D>],
+    force_rows: usize,
     wrenches: &[[f64; D]],
+    criterion: Criterion,
     tol: f64,
-    mut ray: impl FnMut(&[f64; D]) -> Result<(f64, f64, bool)>,
 ) -> Result<TaskScale<D>> {
     if wrenches.is_empty() {
         return Err(GraspqError::Empty {
@@ -150,13 +155,7 @@ fn polytope_scale<const D: usize>(
         });
     }
     for (k, w) in wrenches.iter().enumerate() {
-        if let Some(j) = w.iter().position(|x| !x.is_finite()) {
-            return Err(GraspqError::NonFinite {
-                item: format!("wrenches[{k}]"),
-                index: j,
-                value: w[j],
-            });
-        }
+        check_wrench(&format!("wrenches[{k}]"), w, false)?;
     }
     let mut best: Option<(f64, f64, usize)> = None;
     let mut all_solved = true;
@@ -165,13 +164,13 @@ fn polytope_scale<const D: usize>(
         if w.iter().all(|&x| x == 0.0) {
             continue;
         }
-        let (t, gap, solved) = ray(w)?;
-        all_solved &= solved;
-        let upper = t + gap.max(0.0);
+        let r = ray(cols, force_rows, w, NormalBound::of(criterion));
+        all_solved &= r.solved;
+        let upper = r.value + r.gap.max(0.0);
         best = Some(match best {
-            Some((s, b, i)) if s <= t => (s, b.min(upper), i),
-            Some((_, b, _)) => (t, b.min(upper), k),
-            None => (t, upper, k),
+            Some((s, b, i)) if s <= r.value => (s, b.min(upper), i),
+            Some((_, b, _)) => (r.value, b.min(upper), k),
+            None => (r.value, upper, k),
         });
     }
     let Some((scale, bound, worst)) = best else {
@@ -214,10 +213,8 @@ impl SpatialGrasp {
         opts: &DistanceOptions,
     ) -> Result<TaskScale<6>> {
         opts.validate()?;
-        polytope_scale(wrenches, opts.tol, |w| {
-            let r = self.ray(w, about, criterion)?;
-            Ok((r.t, r.gap, r.solved))
-        })
+        let cols = self.physical_columns(&about.unwrap_or_else(Vector3::zeros))?;
+        polytope_scale(&cols, 3, wrenches, criterion, opts.tol)
     }
 }
 
@@ -244,9 +241,7 @@ impl PlanarGrasp {
         opts: &DistanceOptions,
     ) -> Result<TaskScale<3>> {
         opts.validate()?;
-        polytope_scale(wrenches, opts.tol, |w| {
-            let r = self.ray(w, about, criterion)?;
-            Ok((r.t, r.gap, r.solved))
-        })
+        let cols = self.physical_columns(&about.unwrap_or_else(Vector2::zeros))?;
+        polytope_scale(&cols, 2, wrenches, criterion, opts.tol)
     }
 }
