@@ -125,7 +125,9 @@ pub trait LoadGrasp<const D: usize, const N: usize> {
 }
 
 macro_rules! load_grasp {
-    ($ty:ty, $d:literal, $n:literal) => {
+    // `$robust`: the grasp type's robust quality without an object, on all cores (a spatial
+    // grasp takes an object, a planar one does not)
+    ($ty:ty, $d:literal, $n:literal, |$g:ident, $c:ident, $o:ident, $noise:ident| $robust:expr) => {
         impl LoadGrasp<$d, $n> for $ty {
             fn ray_of(
                 &self,
@@ -166,11 +168,12 @@ macro_rules! load_grasp {
             }
             fn robust_of(
                 &self,
-                c: w::Criterion,
-                o: &w::DistanceOptions,
-                noise: &w::Noise,
+                $c: w::Criterion,
+                $o: &w::DistanceOptions,
+                $noise: &w::Noise,
             ) -> graspq_core::Result<w::RobustQuality> {
-                Robust::robust(self, c, o, noise)
+                let $g = self;
+                $robust
             }
             fn polytope_of(
                 &self,
@@ -184,41 +187,21 @@ macro_rules! load_grasp {
         }
     };
 }
-load_grasp!(w::SpatialGrasp, 6, 3);
-load_grasp!(w::PlanarGrasp, 3, 2);
-
-impl Robust for w::SpatialGrasp {
-    fn robust(
-        &self,
-        c: w::Criterion,
-        o: &w::DistanceOptions,
-        noise: &w::Noise,
-    ) -> graspq_core::Result<w::RobustQuality> {
-        self.robust_quality(c, o, noise, None, None, &Default::default())
-    }
-}
-
-impl Robust for w::PlanarGrasp {
-    fn robust(
-        &self,
-        c: w::Criterion,
-        o: &w::DistanceOptions,
-        noise: &w::Noise,
-    ) -> graspq_core::Result<w::RobustQuality> {
-        self.robust_quality(c, o, noise, None, &Default::default())
-    }
-}
-
-/// The two robust-quality signatures (spatial takes an object) behind one call.
-pub trait Robust {
-    /// Robust quality without an object, on all cores.
-    fn robust(
-        &self,
-        c: w::Criterion,
-        o: &w::DistanceOptions,
-        noise: &w::Noise,
-    ) -> graspq_core::Result<w::RobustQuality>;
-}
+load_grasp!(w::SpatialGrasp, 6, 3, |g, c, o, noise| g.robust_quality(
+    c,
+    o,
+    noise,
+    None,
+    None,
+    &Default::default()
+));
+load_grasp!(w::PlanarGrasp, 3, 2, |g, c, o, noise| g.robust_quality(
+    c,
+    o,
+    noise,
+    None,
+    &Default::default()
+));
 
 /// The load measures `args` ask for, on `g` with `criteria`.
 pub fn measures<const D: usize, const N: usize>(
