@@ -1,11 +1,11 @@
 //! Bindings of the minimal friction `μ*` (`wrench::min_friction`) and the robust quality
 //! (`wrench::robust_quality`): `Grasp.min_friction()`, `min_friction_batch`, `robust_quality`,
 //! `robust_quality_batch` and the `RobustQuality` result.
-use crate::convert::{Int, dense, opt_count, shape_error, vec1, vector};
+use crate::convert::{Int, dense, opt_count, vec1};
 use crate::errors::py;
 use crate::mesh::PyMesh;
 use crate::run::interruptible;
-use crate::wrench::{AnyGrasp, PyGrasp, batch3, opts};
+use crate::wrench::{AnyGrasp, PyGrasp, mu_s_values, opts, point_arrays, torque_origin_of};
 use graspq_core::wrench as w;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -36,41 +36,6 @@ impl PyGrasp {
     }
 }
 
-/// `(B, m, dim, points, normals)`, flat row-major.
-type Arrays = (usize, usize, usize, Vec<f64>, Vec<f64>);
-
-/// Points and normals `(B, m, dim)` (or `(m, dim)` for one grasp when `single`), checked alike.
-fn arrays(points: &Bound<'_, PyAny>, normals: &Bound<'_, PyAny>, single: bool) -> PyResult<Arrays> {
-    let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
-        if single {
-            let a = dense(obj)?;
-            if a.shape.len() != 2 || !(a.shape[1] == 2 || a.shape[1] == 3) {
-                return Err(shape_error(item, "(m, 3) or (m, 2)", &a.shape));
-            }
-            Ok((1, a.shape[0], a.shape[1], a.data))
-        } else {
-            batch3(obj, item)
-        }
-    };
-    let (b, m, dim, p) = get(points, "points")?;
-    let (b2, m2, dim2, n) = get(normals, "normals")?;
-    if (b2, m2, dim2) != (b, m, dim) {
-        return Err(shape_error(
-            "normals",
-            "the shape of points",
-            &[b2, m2, dim2],
-        ));
-    }
-    Ok((b, m, dim, p, n))
-}
-
-fn mu_s_of(mu_s: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
-    Ok(match mu_s {
-        Some(v) => dense(v)?.data,
-        None => vec![0.0],
-    })
-}
-
 /// `μ*` for every grasp of a batch (`points`, `normals` `(B, m, 3)` or `(B, m, 2)`, one contact
 /// model): `(B,)` values, `inf` where no `μ` suffices. The GIL is released, the work runs on
 /// rayon (`threads` = a local pool, None = all cores), Ctrl-C interrupts it.
@@ -84,8 +49,8 @@ fn min_friction_batch<'py>(
     mu_s: Option<&Bound<'py, PyAny>>,
     threads: Option<Int>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let (b, m, dim, p, n) = arrays(points, normals, false)?;
-    let mu_s = mu_s_of(mu_s)?;
+    let (b, m, dim, p, n) = point_arrays(points, normals, false)?;
+    let mu_s = mu_s_values(mu_s)?;
     let spec = w::FrictionBatchSpec {
         dim,
         grasps: b,
@@ -172,13 +137,10 @@ fn robust<'py>(
     tol: Option<f64>,
     threads: Option<Int>,
 ) -> PyResult<Vec<w::RobustQuality>> {
-    let (b, m, dim, p, n) = arrays(points, normals, single)?;
+    let (b, m, dim, p, n) = point_arrays(points, normals, single)?;
     let mu = dense(mu)?.data;
-    let mu_s = mu_s_of(mu_s)?;
-    let origin = match torque_origin {
-        Some(o) => Some(vector(o, "torque_origin", Some(dim))?),
-        None => None,
-    };
+    let mu_s = mu_s_values(mu_s)?;
+    let origin = torque_origin_of(torque_origin, dim)?;
     let spec = w::BatchSpec {
         dim,
         grasps: b,

@@ -447,6 +447,63 @@ impl PyGrasp {
     }
 }
 
+/// `(B, m, dim, points, normals)`, flat row-major.
+pub(crate) type Arrays = (usize, usize, usize, Vec<f64>, Vec<f64>);
+
+/// Points and normals `(B, m, dim)` (or `(m, dim)` for one grasp when `single`), checked alike:
+/// the arrays of every batch call.
+pub(crate) fn point_arrays(
+    points: &Bound<'_, PyAny>,
+    normals: &Bound<'_, PyAny>,
+    single: bool,
+) -> PyResult<Arrays> {
+    let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
+        if single {
+            let a = dense(obj)?;
+            if a.shape.len() != 2 || !(a.shape[1] == 2 || a.shape[1] == 3) {
+                return Err(shape_error(item, "(m, 3) or (m, 2)", &a.shape));
+            }
+            Ok((1, a.shape[0], a.shape[1], a.data))
+        } else {
+            batch3(obj, item)
+        }
+    };
+    let (b, m, dim, p) = get(points, "points")?;
+    let (b2, m2, dim2, n) = get(normals, "normals")?;
+    if (b2, m2, dim2) != (b, m, dim) {
+        let want = if single {
+            format!("({m}, {dim}) like points")
+        } else {
+            format!("({b}, {m}, {dim}) like points")
+        };
+        let got = if single {
+            vec![m2, dim2]
+        } else {
+            vec![b2, m2, dim2]
+        };
+        return Err(shape_error("normals", &want, &got));
+    }
+    Ok((b, m, dim, p, n))
+}
+
+/// `μ_s` of a batch call (`None`: zero, ignored by hard contacts).
+pub(crate) fn mu_s_values(mu_s: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
+    Ok(match mu_s {
+        Some(v) => dense(v)?.data,
+        None => vec![0.0],
+    })
+}
+
+/// A batch call's classic-form torque origin, `dim` coordinates.
+pub(crate) fn torque_origin_of(
+    origin: Option<&Bound<'_, PyAny>>,
+    dim: usize,
+) -> PyResult<Option<Vec<f64>>> {
+    origin
+        .map(|o| vector(o, "torque_origin", Some(dim)))
+        .transpose()
+}
+
 pub(crate) fn batch3(
     obj: &Bound<'_, PyAny>,
     item: &str,
@@ -486,28 +543,14 @@ fn distance_batch<'py>(
     tol: Option<f64>,
     threshold: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
-    let (b, m, dim, p) = batch3(points, "points")?;
-    let (b2, m2, dim2, n) = batch3(normals, "normals")?;
-    if (b2, m2, dim2) != (b, m, dim) {
-        return Err(shape_error(
-            "normals",
-            &format!("({b}, {m}, {dim}) like points"),
-            &[b2, m2, dim2],
-        ));
-    }
+    let (b, m, dim, p, n) = point_arrays(points, normals, false)?;
     let t = match tangents {
         Some(t) => Some(batch3(t, "tangents")?.3),
         None => None,
     };
     let mu = dense(mu)?.data;
-    let mu_s = match mu_s {
-        Some(v) => dense(v)?.data,
-        None => vec![0.0],
-    };
-    let origin = match torque_origin {
-        Some(o) => Some(vector(o, "torque_origin", Some(dim))?),
-        None => None,
-    };
+    let mu_s = mu_s_values(mu_s)?;
+    let origin = torque_origin_of(torque_origin, dim)?;
     let spec = w::BatchSpec {
         dim,
         grasps: b,
