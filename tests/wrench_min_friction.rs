@@ -288,7 +288,7 @@ fn frame_and_units_do_not_change_mu_star() {
     let r0 = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant)
         .unwrap()
         .min_friction();
-    check_loose(&r0);
+    check_interval(&r0);
     let rot = Rotation3::from_euler_angles(0.3, -1.1, 2.0);
     let shift = Vector3::new(5.0, -2.0, 7.0);
     for lambda in [1.0, 1e-3, 250.0] {
@@ -314,7 +314,8 @@ fn frame_and_units_do_not_change_mu_star() {
             let r = SpatialGrasp::new(moved.clone(), frame)
                 .unwrap()
                 .min_friction();
-            // both intervals hold μ*: they overlap
+            // both intervals hold μ* and are exact: they overlap
+            check_interval(&r);
             assert!(
                 r.lower <= r0.upper && r0.lower <= r.upper,
                 "λ = {lambda}: {r:?} vs {r0:?}"
@@ -373,4 +374,61 @@ fn batch_equals_singles_whatever_the_threads() {
         let b = min_friction_batch(&spec, threads).unwrap();
         assert_eq!(b, singles, "threads {threads:?}");
     }
+}
+
+/// Random spatial grasps of 3–6 contacts on the unit sphere, every frictional model, seeded:
+/// the set on which the share certified to `1e−9` is measured.
+fn general_set(count: usize) -> Vec<Vec<SpatialContact>> {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1509);
+    let u3 = |rng: &mut rand_chacha::ChaCha8Rng| {
+        std::array::from_fn::<f64, 3, _>(|_| rng.random::<f64>() * 2.0 - 1.0)
+    };
+    (0..count)
+        .map(|g| {
+            let m = 3 + g % 4;
+            let kind = 1 + (g / 4) as u8 % 3;
+            let raw: Vec<_> = (0..m)
+                .map(|_| {
+                    (
+                        u3(&mut rng),
+                        u3(&mut rng),
+                        kind,
+                        0.01 + 0.29 * rng.random::<f64>(),
+                    )
+                })
+                .collect();
+            sphere_contacts(&raw)
+        })
+        .collect()
+}
+
+/// On general grasps (module docs of `min_friction`, "Accuracy" in docs/friction.md) the
+/// interval is valid, and nearly every finite `μ*` is certified to `1e−9` relative: the KKT
+/// Newton polish of the witness reaches the maximiser where the linear steps crawl.
+#[test]
+fn general_grasps_are_certified_to_1e_9() {
+    let (mut finite, mut certified) = (0, 0);
+    let mut worst: Vec<MinFriction> = vec![];
+    for cs in general_set(std::env::var("MU_SET").map_or(80, |v| v.parse().unwrap())) {
+        let r = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant)
+            .unwrap()
+            .min_friction();
+        if !(r.mu.is_finite() && r.mu > 0.0) {
+            continue;
+        }
+        check_loose(&r);
+        finite += 1;
+        if r.certified {
+            certified += 1;
+        } else {
+            worst.push(r);
+        }
+    }
+    eprintln!("certified {certified} of {finite} finite μ*; not: {worst:?}");
+    assert!(finite >= 40, "{finite}");
+    assert!(
+        certified * 100 >= 95 * finite,
+        "{certified} of {finite}: {worst:?}"
+    );
 }

@@ -27,15 +27,33 @@
 //! Every `u_k` with a positive value has `q_i(u_k; μ_k) > 0` for all `i`, so
 //! `μ_{k+1} = r(u_k) > μ_k`: the iterates are certified lower bounds, each attained by a
 //! direction `u_k` that separates the origin from `W_c^1(μ_{k+1})` (to rounding). The weights
-//! make the iteration superlinear (CFS 1985): a handful of GJK solves from `μ = 0`. When it
-//! stalls, the upper bound is a certified force-closure distance (`bound < 0`, ZQ eq. 36) at
-//! `μ_hi = μ_lo(1 + δ)`, `δ = 5e−10`. The distance's own inner polytope would need thousands
-//! of points to reach a boundary `1e−10` away, so the certificate is a polytope built for the
-//! purpose (`certify_closure`): the support points of every contact around the worst
-//! direction `u*` of the lower bound, whose inscribed radius about the origin is positive —
-//! `0 ∈ int conv P ⊂ W_c^1(μ_hi)` (the inner-polytope certificate of ZQ eq. 36's distance, on a
-//! finite set). If it fails, larger steps are tried, then a full distance at `μ_lo(1 + 1e−3)`,
-//! which gives either a new witness (the iteration resumes) or a loose upper bound
+//! make the iteration superlinear (CFS 1985): a handful of GJK solves from `μ = 0`.
+//!
+//! # To `1e−9`: exact subproblems, second order, flat contacts
+//!
+//! Near `μ*` GJK stops about `1e−8` short, so the last rounds solve the subproblem as an SOCP
+//! (`solve::separating_direction`, to about `1e−12`). The witness is then polished, first by
+//! sequential linear programming on `max_u r(u)` (`polish_witness`: `r` has a kink where
+//! contacts tie), then by Newton's method on the KKT system of the ties with the ratios'
+//! Hessians (`friction_newton`), which converges where fewer contacts tie than the sphere has
+//! dimensions (a curved ridge, on which linear steps crawl). Two kinds of maximiser no smooth
+//! iteration reaches are looked for directly (`friction_flat`): a contact lying *flat* on the
+//! hyperplane `u⊥` (all its columns orthogonal to `u`, so `q_i ≡ 0` and `ρ_i` is `0/0`), and
+//! the twist about the line through two point contacts, orthogonal to both of their column
+//! spans, which only the other contacts resist.
+//!
+//! # The upper bound
+//!
+//! The upper bound is a certificate of force closure at `μ_hi = μ_lo(1 + δ)` for the smallest
+//! `δ` of `5e−10, 9e−10, 1e−8, …, 1e−3` that shows it. First a strictly internal force
+//! (`solve::internal_force`): forces strictly inside every cone that balance (an SOCP), checked
+//! in closed form after a least-norm correction of the solver's residual, with the grasp matrix
+//! onto. Then, if that fails, a polytope built for the purpose (`certify_closure`): the support
+//! points of every contact around the worst direction `u*` of the lower bound, whose inscribed
+//! radius about the origin is positive — `0 ∈ int conv P ⊂ W_c^1(μ_hi)` (the inner-polytope
+//! certificate of ZQ eq. 36's distance, on a finite set). If both fail, the flat witnesses are
+//! tried once (the iteration resumes from a better one), then a full distance at
+//! `μ_lo(1 + 1e−3)`, which gives either a new witness or a loose upper bound
 //! (`certified = false`).
 //!
 //! # `μ* = +∞`, decided exactly
@@ -52,15 +70,18 @@ use super::aggregate::{Criterion, WrenchSet};
 use super::batch::{BatchSpec, Built, batch_builder, shared_pool};
 use super::contact::ContactModel;
 use super::distance::{AUDIT_TOL, DistanceOptions, distance_of};
+use super::friction_flat::{flat_rounds, pair_witness};
+use super::friction_newton::newton_polish;
+use super::friction_ratio::{ratio, ratio_model, weights};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
 use super::inscribed_radius::{Inscribed, inscribed_radius};
-use super::linalg::{dot, norm};
+use super::linalg::norm;
 use super::names::ContactKind;
 use super::nearest_point::{Nearest, nearest_point};
 use super::support::{Cone, contact_support};
 use crate::control::Control;
 use crate::error::Result;
-use crate::solve::max_min_step;
+use crate::solve::{internal_force_certifies, max_min_step, separating_direction};
 use rayon::prelude::*;
 
 /// The minimal friction coefficient `μ*` for force closure and its certified interval.
@@ -93,6 +114,9 @@ const STEPS: [f64; 8] = [DELTA, 9e-10, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
 /// Steps of the witness polish ([`polish_witness`]).
 const POLISH_STEPS: usize = 12;
 
+/// Rounds of the fractional iteration on exact (SOCP) subproblems.
+pub(crate) const EXACT_ROUNDS: usize = 8;
+
 /// Iteration limit of the fractional iteration (it usually stops after 3–8).
 const MAX_ROUNDS: usize = 60;
 
@@ -111,48 +135,6 @@ fn with_mu<const D: usize>(cols: &[ContactColumns<D>], mu: f64) -> Vec<ContactCo
         .collect()
 }
 
-/// `ψ_i(u) = ‖B_iᵀu‖` (zero for FPC).
-fn psi<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
-    if c.model == ContactModel::Fpc {
-        return 0.0;
-    }
-    dot(&c.b, u).hypot(dot(&c.c, u))
-}
-
-/// `ρ_i(u)`: the largest `μ` with `q_i(u; μ) ≥ 0` (module docs), `−∞` where the μ-free part
-/// fails.
-fn rho<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
-    let f = dot(&c.a, u);
-    let spin = c.model.mu_s() * dot(&c.s, u).abs();
-    if f < 0.0 || f < spin {
-        return f64::NEG_INFINITY;
-    }
-    let p = psi(c, u);
-    if c.model == ContactModel::Fpc || p == 0.0 {
-        return f64::INFINITY;
-    }
-    match c.model {
-        ContactModel::Sfce { .. } => ((f - spin) * (f + spin)).sqrt() / p,
-        _ => f / p,
-    }
-}
-
-/// `r(u) = min_i ρ_i(u)`.
-fn ratio<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> f64 {
-    cols.iter().map(|c| rho(c, u)).fold(f64::INFINITY, f64::min)
-}
-
-/// The CFS weights `1/ψ_i(u)`, with `ψ_i` floored at `1e−3` of the largest (FPC contacts and
-/// contacts with no tangential component along `u` get that floor).
-fn weights<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> Vec<f64> {
-    let p: Vec<f64> = cols.iter().map(|c| psi(c, u)).collect();
-    let top = p.iter().copied().fold(0.0, f64::max);
-    if !(top > 0.0 && top.is_finite()) {
-        return vec![1.0; cols.len()];
-    }
-    p.iter().map(|&x| 1.0 / x.max(1e-3 * top)).collect()
-}
-
 /// The linear model of `r` at `u` for [`max_min_step`]: every contact's ratio `ρ_i` with its
 /// gradient (pieces), and the μ-free parts `a_i·u − μ_s|s_i·u| ≥ 0` where the ratio does not
 /// hold them (frictionless contacts, soft fingers' spin, contacts with `B_iᵀu = 0`).
@@ -161,49 +143,11 @@ fn linear_model<const D: usize>(
     cols: &[ContactColumns<D>],
     u: &[f64; D],
 ) -> (Vec<Linear>, Vec<Linear>) {
-    let (mut pieces, mut cons) = (Vec::new(), Vec::new());
-    for c in cols {
-        let f = dot(&c.a, u);
-        let mu_s = c.model.mu_s();
-        let su = dot(&c.s, u);
-        let spin_grad: Vec<f64> = (0..D).map(|k| mu_s * su.signum() * c.s[k]).collect();
-        let p = psi(c, u);
-        if c.model == ContactModel::Fpc || p.is_nan() || p <= 1e-12 * f.abs().max(1e-300) {
-            let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
-            cons.push((f - mu_s * su.abs(), h));
-            continue;
-        }
-        let (bu, cu) = (dot(&c.b, u), dot(&c.c, u));
-        let dp: Vec<f64> = (0..D).map(|k| (bu * c.b[k] + cu * c.c[k]) / p).collect();
-        let (num, dnum): (f64, Vec<f64>) = match c.model {
-            ContactModel::Sfce { .. } => {
-                let sig = mu_s * su;
-                let n = ((f - sig.abs()) * (f + sig.abs())).max(0.0).sqrt();
-                if n.is_nan() || n <= 0.0 {
-                    let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
-                    cons.push((f - mu_s * su.abs(), h));
-                    continue;
-                }
-                (
-                    n,
-                    (0..D)
-                        .map(|k| (f * c.a[k] - sig * mu_s * c.s[k]) / n)
-                        .collect(),
-                )
-            }
-            _ => (f, c.a.to_vec()),
-        };
-        let rho = num / p;
-        let g = (0..D)
-            .map(|k| dnum[k] / p - num * dp[k] / (p * p))
-            .collect();
-        pieces.push((rho, g));
-        if c.model.is_soft() && mu_s > 0.0 {
-            let h = (0..D).map(|k| c.a[k] - spin_grad[k]).collect();
-            cons.push((f - mu_s * su.abs(), h));
-        }
-    }
-    (pieces, cons)
+    let (pieces, ties) = ratio_model(cols, u);
+    (
+        pieces.iter().map(|p| (p.value, p.grad.to_vec())).collect(),
+        ties.iter().map(|g| (g.value, g.grad.to_vec())).collect(),
+    )
 }
 
 /// Polishes the witness `u` of the lower bound by sequential linear programming on
@@ -271,6 +215,39 @@ fn separate<const D: usize>(
         Nearest::Separated { u, iterations, .. } => (Some(u), iterations),
         Nearest::Inside { iterations, .. } => (None, iterations),
     }
+}
+
+/// The fractional iteration on the subproblem solved as an SOCP
+/// ([`separating_direction`]), from the witness `u` of `lower`, until a round gains less than
+/// `1e−13` relative. Every accepted direction is checked by the closed-form `r(u)`.
+fn exact_rounds<const D: usize>(
+    cols: &[ContactColumns<D>],
+    mut lower: f64,
+    mut u: [f64; D],
+    iterations: &mut usize,
+) -> (f64, [f64; D]) {
+    for _ in 0..EXACT_ROUNDS {
+        if !(lower > 0.0 && lower.is_finite()) {
+            break;
+        }
+        *iterations += 1;
+        let w = weights(cols, &u);
+        let top = w.iter().copied().fold(0.0, f64::max);
+        let w: Vec<f64> = w.iter().map(|x| x / top).collect();
+        let Some((v, _)) = separating_direction(cols, lower, &w, &[]) else {
+            break;
+        };
+        let r = ratio(cols, &v);
+        if r.is_nan() || r <= lower {
+            break;
+        }
+        let gain = r - lower;
+        (lower, u) = (r, v);
+        if gain <= 1e-13 * lower {
+            break;
+        }
+    }
+    (lower, u)
 }
 
 /// The verdict of a full distance: `Some(true)` certified force closure (`bound < 0`),
@@ -405,7 +382,14 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
             }
         }
     };
+    // the twists about the lines through two point contacts (no iteration reaches them)
+    if let Some((r, v)) = pair_witness(cols)
+        && r > lower
+    {
+        (lower, u) = (r, v);
+    }
     let mut upper = f64::INFINITY;
+    let mut flat_tried = false;
     for _ in 0..MAX_ROUNDS {
         // the fractional iteration from the witness u
         for _ in 0..MAX_ROUNDS {
@@ -425,8 +409,12 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
                 break;
             }
         }
+        // the same iteration on exact subproblems (an SOCP to ~1e-12 where GJK stops ~1e-8
+        // short), then the witness polish
+        (lower, u) = exact_rounds(cols, lower, u, &mut iterations);
         if lower > 0.0 && lower.is_finite() {
             (lower, u) = polish_witness(cols, lower, u);
+            (lower, u) = newton_polish(cols, lower, u);
         }
         // the certificate above it: a polytope of support points inside W_c^1(hi) that holds
         // the origin in its interior, at the smallest step that shows it
@@ -437,12 +425,20 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
             } else {
                 step
             };
-            certify_closure(cols, hi, &u).then_some(hi)
+            (internal_force_certifies(cols, hi) || certify_closure(cols, hi, &u)).then_some(hi)
         }) {
             upper = hi;
             break;
         }
-        // none did: the full distance a little higher, a witness or a (loose) upper bound
+        // none did: a witness on which a contact lies flat, or the full distance a little
+        // higher, a witness or a (loose) upper bound
+        if !flat_tried {
+            flat_tried = true;
+            if let Some((r, v)) = flat_rounds(cols, lower, &u, &mut iterations) {
+                (lower, u) = (r, v);
+                continue;
+            }
+        }
         let hi = if lower > 0.0 { lower * 1.001 } else { 1e-3 };
         iterations += 1;
         match closure(&with_mu(cols, hi)) {
