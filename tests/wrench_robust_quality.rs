@@ -264,3 +264,87 @@ fn nan_sigma_is_an_error() {
         "{e}"
     );
 }
+
+/// Contacts on the unit sphere with radial inward normals.
+fn on_sphere(mu: f64) -> SpatialGrasp {
+    let cs = [0.0f64, 1.7, 3.1, 4.6]
+        .iter()
+        .map(|&a| {
+            let p = Vector3::new(a.cos(), a.sin(), 0.3 * (2.0 * a).sin()).normalize();
+            SpatialContact::pcwf(p, -p, mu).unwrap()
+        })
+        .collect();
+    SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap()
+}
+
+/// With a primitive object every sample is re-projected exactly: each value equals the
+/// distance of the sample rebuilt here from the same streams (`SeededRng::fork(seed, k)`, `g_p`
+/// then `g_n` per contact), radially projected onto the sphere with its inward normal; a fine
+/// mesh of the same sphere agrees to its chord error, and no object differs.
+#[test]
+fn a_primitive_object_reprojects_every_sample_exactly() {
+    use graspq::mesh::{Primitive, SeededRng, Sphere, Surface};
+    use nalgebra::Point3;
+    let g = on_sphere(0.5);
+    let sphere = Primitive::Sphere(Sphere::new(Point3::origin(), 1.0).unwrap());
+    let n = noise(0.05, 0.0, 0.0, 40, 11);
+    let with = |object: Option<&dyn graspq::mesh::Projection>| {
+        g.robust_quality(
+            Criterion::W1,
+            &DistanceOptions::default(),
+            &n,
+            object,
+            Some(2),
+            &Control::default(),
+        )
+        .unwrap()
+    };
+    let r = with(Some(&sphere));
+    for (k, v) in r.values.iter().enumerate() {
+        let mut rng = SeededRng::fork(n.seed, k as u64);
+        let cs: Vec<SpatialContact> = g
+            .contacts()
+            .iter()
+            .map(|c| {
+                let gp = Vector3::new(rng.normal(), rng.normal(), rng.normal());
+                let _gn = (rng.normal(), rng.normal(), rng.normal());
+                let p = (c.point + n.position_sigma * gp).normalize();
+                SpatialContact::pcwf(p, -p, 0.5).unwrap()
+            })
+            .collect();
+        let d = SpatialGrasp::new(cs, TorqueFrame::Invariant)
+            .unwrap()
+            .distance(Criterion::W1);
+        assert!(
+            (v - d.d).abs() <= 1e-9 * d.d.abs().max(1e-12),
+            "sample {k}: {v} vs {}",
+            d.d
+        );
+    }
+    let mesh = sphere.to_mesh(256).unwrap();
+    let rm = with(Some(&mesh));
+    assert!(
+        (rm.mean - r.mean).abs() < 2e-3 * r.mean.abs(),
+        "{} vs {}",
+        rm.mean,
+        r.mean
+    );
+    let free = with(None);
+    assert!(
+        (free.mean - r.mean).abs() > 1e-6,
+        "the object changes the samples"
+    );
+    // zero position noise keeps the nominal grasp exactly, object or not
+    let still = g
+        .robust_quality(
+            Criterion::W1,
+            &DistanceOptions::default(),
+            &noise(0.0, 0.0, 0.0, 5, 1),
+            Some(&sphere),
+            None,
+            &Control::default(),
+        )
+        .unwrap();
+    let d0 = g.distance(Criterion::W1).d;
+    assert!(still.values.iter().all(|v| v.to_bits() == d0.to_bits()));
+}

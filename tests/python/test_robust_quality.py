@@ -85,3 +85,21 @@ def test_errors(kw, error):
     p, n = four_finger()
     with pytest.raises(error):
         gq.robust_quality(p, n, 0.4, **kw)
+
+
+def test_an_object_reprojects_the_samples_mesh_or_primitive():
+    a = np.array([0.0, 1.7, 3.1, 4.6])
+    p = np.stack([np.cos(a), np.sin(a), 0.3 * np.sin(2 * a)], axis=1)
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    kw = dict(position_sigma=0.05, samples=40, seed=11)
+    sphere = gq.Sphere([0, 0, 0], 1.0)
+    exact = gq.robust_quality(p, -p, 0.5, object=sphere, **kw)
+    meshed = gq.robust_quality(p, -p, 0.5, object=sphere.to_mesh(256), **kw)
+    free = gq.robust_quality(p, -p, 0.5, **kw)
+    # the primitive is projected exactly; a fine mesh of it agrees to its chord error
+    assert abs(meshed.mean - exact.mean) < 2e-3 * abs(exact.mean)
+    assert abs(free.mean - exact.mean) > 1e-6
+    box = gq.Box([0, 0, 0], [1, 1, 1])
+    assert np.isfinite(gq.robust_quality(p, -p, 0.5, object=box, **kw).mean)
+    with pytest.raises(TypeError):
+        gq.robust_quality(p, -p, 0.5, object="sphere", **kw)

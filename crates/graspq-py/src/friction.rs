@@ -4,8 +4,10 @@
 use crate::convert::{Int, dense, opt_count, vec1};
 use crate::errors::py;
 use crate::mesh::PyMesh;
+use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
 use crate::wrench::{AnyGrasp, PyGrasp, mu_s_values, opts, point_arrays, torque_origin_of};
+use graspq_core::mesh::Projection;
 use graspq_core::wrench as w;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -120,6 +122,14 @@ impl PyRobustQuality {
     }
 }
 
+/// The object a robust quality re-projects perturbed points onto: a mesh, or an analytic
+/// primitive (projected exactly).
+#[derive(FromPyObject)]
+pub(crate) enum RobustObject<'py> {
+    Mesh(PyRef<'py, PyMesh>),
+    Primitive(PyRef<'py, PyPrimitive>),
+}
+
 #[allow(clippy::too_many_arguments)]
 fn robust<'py>(
     py_: Python<'py>,
@@ -133,7 +143,7 @@ fn robust<'py>(
     noise: w::Noise,
     torque_origin: Option<&Bound<'py, PyAny>>,
     length_scale: Option<f64>,
-    object: Option<PyRef<'py, PyMesh>>,
+    object: Option<RobustObject<'py>>,
     tol: Option<f64>,
     threads: Option<Int>,
 ) -> PyResult<Vec<w::RobustQuality>> {
@@ -157,9 +167,13 @@ fn robust<'py>(
         options: opts(None, tol)?,
     };
     let threads = opt_count(threads, "threads")?;
-    let mesh = object.as_ref().map(|o| &o.inner);
+    let object: Option<&dyn Projection> = match &object {
+        Some(RobustObject::Mesh(m)) => Some(&m.inner),
+        Some(RobustObject::Primitive(p)) => Some(&p.inner),
+        None => None,
+    };
     py(interruptible(py_, |c| {
-        w::robust_quality_batch_with(&spec, &noise, mesh, threads, c)
+        w::robust_quality_batch_with(&spec, &noise, object, threads, c)
     })?)
 }
 
@@ -182,7 +196,8 @@ fn noise_of(
 /// Robust quality of one grasp (`points`, `normals` `(m, 3)` or `(m, 2)`, friction `mu`, one
 /// contact model): the probability of force closure with its 95 % Wilson interval and the
 /// mean, std and quantiles of `d` over `samples` perturbed copies (`docs/robust.md`). `object`
-/// (a `Mesh`) re-projects perturbed points onto its surface. Seeded: the same `seed` gives the
+/// (a `Mesh`, or a primitive `Sphere`, `Ellipsoid`, `Cylinder` or `Box`, projected exactly)
+/// re-projects perturbed points onto its surface. Seeded: the same `seed` gives the
 /// same bits whatever `threads`.
 #[pyfunction]
 #[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, position_sigma=0.0, normal_sigma=0.0, mu_sigma=0.0, samples=Int::from(100), seed=Int::from(0), torque_origin=None, length_scale=None, object=None, tol=None, threads=None))]
@@ -202,7 +217,7 @@ fn robust_quality<'py>(
     seed: Int,
     torque_origin: Option<&Bound<'py, PyAny>>,
     length_scale: Option<f64>,
-    object: Option<PyRef<'py, PyMesh>>,
+    object: Option<RobustObject<'py>>,
     tol: Option<f64>,
     threads: Option<Int>,
 ) -> PyResult<PyRobustQuality> {
@@ -246,7 +261,7 @@ fn robust_quality_batch<'py>(
     seed: Int,
     torque_origin: Option<&Bound<'py, PyAny>>,
     length_scale: Option<f64>,
-    object: Option<PyRef<'py, PyMesh>>,
+    object: Option<RobustObject<'py>>,
     tol: Option<f64>,
     threads: Option<Int>,
 ) -> PyResult<Vec<PyRobustQuality>> {

@@ -15,8 +15,10 @@
 //!   (exact cones are symmetric about `n`, so `W_i` does not depend on it);
 //! * `μ'_i = max(0, μ_i + σ_μ g_μ)`, one `g_μ` per sample shared by all contacts; `μ_s` fixed.
 //!
-//! With an object ([`Mesh`], spatial grasps), a perturbed point is projected onto the surface
-//! and the normal noise is applied to the surface's inward normal there (a zero `σ_p` keeps
+//! With an object (any [`Projection`]: a [`crate::mesh::Mesh`], or an analytic
+//! [`crate::mesh::Primitive`], projected exactly; spatial grasps), a perturbed point is
+//! projected onto the surface and the normal noise is applied to the surface's inward normal
+//! there (a zero `σ_p` keeps
 //! the nominal point and normal). Zero noise gives the nominal grasp exactly, bit for bit.
 //!
 //! # Statistics
@@ -38,7 +40,7 @@ use super::grasp_matrix::{PlanarGrasp, SpatialGrasp};
 use crate::control::Control;
 use crate::error::{GraspqError, Result};
 use crate::limits;
-use crate::mesh::{Mesh, SeededRng};
+use crate::mesh::{Projection, SeededRng};
 use nalgebra::{Point3, Vector2, Vector3};
 use rayon::prelude::*;
 
@@ -178,7 +180,7 @@ fn normals<const N: usize>(rng: &mut SeededRng) -> [f64; N] {
 fn perturb_spatial(
     grasp: &SpatialGrasp,
     noise: &Noise,
-    object: Option<&Mesh>,
+    object: Option<&dyn Projection>,
     k: usize,
 ) -> Result<SpatialGrasp> {
     let mut rng = SeededRng::fork(noise.seed, k as u64);
@@ -195,10 +197,10 @@ fn perturb_spatial(
         .map(|(c, (gp, gn))| {
             let mut point = c.point + noise.position_sigma * Vector3::from(*gp);
             let (mut n, mut tangent) = (c.normal, c.tangent);
-            if let (Some(mesh), true) = (object, noise.position_sigma > 0.0) {
-                let sp = mesh.project(&Point3::from(point))?;
-                point = sp.point.coords;
-                n = sp.normal;
+            if let (Some(object), true) = (object, noise.position_sigma > 0.0) {
+                let (x, inward) = object.project_point(&Point3::from(point))?;
+                point = x.coords;
+                n = inward;
                 tangent = tangent_from_normal(&n);
             }
             if noise.normal_sigma > 0.0 {
@@ -266,7 +268,7 @@ fn sample(
     criterion: Criterion,
     opts: &DistanceOptions,
     noise: &Noise,
-    object: Option<&Mesh>,
+    object: Option<&dyn Projection>,
     k: usize,
 ) -> Result<(f64, bool)> {
     let in_sample = |e: GraspqError| GraspqError::Degenerate {
@@ -312,7 +314,7 @@ fn run_all(
     criterion: Criterion,
     opts: &DistanceOptions,
     noise: &Noise,
-    object: Option<&Mesh>,
+    object: Option<&dyn Projection>,
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<RobustQuality>> {
@@ -344,7 +346,7 @@ impl SpatialGrasp {
         criterion: Criterion,
         opts: &DistanceOptions,
         noise: &Noise,
-        object: Option<&Mesh>,
+        object: Option<&dyn Projection>,
         threads: Option<usize>,
         control: &Control,
     ) -> Result<RobustQuality> {
@@ -386,7 +388,7 @@ impl PlanarGrasp {
 pub fn robust_quality_batch(
     spec: &BatchSpec<'_>,
     noise: &Noise,
-    object: Option<&Mesh>,
+    object: Option<&dyn Projection>,
     threads: Option<usize>,
 ) -> Result<Vec<RobustQuality>> {
     robust_quality_batch_with(spec, noise, object, threads, &Control::default())
@@ -396,7 +398,7 @@ pub fn robust_quality_batch(
 pub fn robust_quality_batch_with(
     spec: &BatchSpec<'_>,
     noise: &Noise,
-    object: Option<&Mesh>,
+    object: Option<&dyn Projection>,
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<RobustQuality>> {

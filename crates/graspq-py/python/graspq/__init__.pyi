@@ -419,7 +419,7 @@ def robust_quality(
     seed: int = ...,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
-    object: Optional[Mesh] = None,
+    object: Optional[Union[Mesh, Primitive]] = None,
     tol: Optional[float] = None,
     threads: Optional[int] = None,
 ) -> RobustQuality: ...
@@ -437,7 +437,7 @@ def robust_quality_batch(
     seed: int = ...,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
-    object: Optional[Mesh] = None,
+    object: Optional[Union[Mesh, Primitive]] = None,
     tol: Optional[float] = None,
     threads: Optional[int] = None,
 ) -> list[RobustQuality]: ...

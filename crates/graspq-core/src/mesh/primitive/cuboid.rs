@@ -106,8 +106,10 @@ impl Surface for Cuboid {
             let base = v.len();
             for i in 0..=res {
                 for j in 0..=res {
-                    let u = -h[k1] + 2.0 * h[k1] * i as f64 / res as f64;
-                    let w = -h[k2] + 2.0 * h[k2] * j as f64 / res as f64;
+                    // h·(2i − res)/res is exactly ±h at the ends, so the edges of adjacent
+                    // faces weld bit for bit (−h + 2h·i/res rounds at i = res for some res)
+                    let u = h[k1] * (((2 * i) as f64 - res as f64) / res as f64);
+                    let w = h[k2] * (((2 * j) as f64 - res as f64) / res as f64);
                     let mut p = Vector3::zeros();
                     p[k] = s * h[k];
                     p[k1] = u;

@@ -3,6 +3,7 @@
 mod cuboid;
 mod cylinder;
 mod ellipsoid;
+mod project;
 mod sphere;
 mod surface;
 
