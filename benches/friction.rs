@@ -1,8 +1,9 @@
 //! Criterion benches of issue 15's minimal friction `μ*` and robust quality against one
 //! distance of the same grasp: a 4-contact PCwF grasp (μ = 0.5, points on the unit sphere,
 //! inward normals tilted at random), the single `W_c^1` distance (default options), `μ*`, and
-//! the robust quality with 100 samples on one thread. The performance targets are
-//! `μ* ≤ 20` and `100 samples ≤ 100` single distances' time.
+//! the robust quality with 100 samples on one thread, and the distances of the same 100
+//! perturbed grasps solved one by one (what the robust quality adds to them). The performance
+//! targets are `μ* ≤ 20` and `100 samples ≤ 100` single distances' time.
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspq::control::Control;
 use graspq::wrench::Criterion as Crit;
@@ -78,6 +79,17 @@ fn friction(c: &mut Criterion) {
                     )
                     .unwrap(),
                 );
+            }
+        })
+    });
+    // the same 100 perturbed grasps, solved one by one: what robust quality adds to them
+    group.bench_function("distances_of_the_100_samples_directly", |b| {
+        b.iter(|| {
+            for g in &gs {
+                for k in 0..noise.samples {
+                    let s = g.robust_sample(&noise, None, k).unwrap();
+                    black_box(s.distance_with(Crit::W1, &DistanceOptions::default()));
+                }
             }
         })
     });

@@ -358,6 +358,18 @@ impl SpatialGrasp {
         let mut r = run_all(&nominal, criterion, opts, noise, object, threads, control)?;
         Ok(r.remove(0))
     }
+
+    /// Sample `k` of [`SpatialGrasp::robust_quality`]: the perturbed grasp whose distance is
+    /// its `values[k]` (module docs; to inspect or re-solve one sample).
+    pub fn robust_sample(
+        &self,
+        noise: &Noise,
+        object: Option<&dyn Projection>,
+        k: usize,
+    ) -> Result<SpatialGrasp> {
+        noise.validate()?;
+        perturb_spatial(self, noise, object, k)
+    }
 }
 
 impl PlanarGrasp {
@@ -378,6 +390,12 @@ impl PlanarGrasp {
         let nominal = [Built::Planar(self.clone())];
         let mut r = run_all(&nominal, criterion, opts, noise, None, threads, control)?;
         Ok(r.remove(0))
+    }
+
+    /// Sample `k` of [`PlanarGrasp::robust_quality`] (as [`SpatialGrasp::robust_sample`]).
+    pub fn robust_sample(&self, noise: &Noise, k: usize) -> Result<PlanarGrasp> {
+        noise.validate()?;
+        perturb_planar(self, noise, k)
     }
 }
 
