@@ -304,7 +304,29 @@ def test_registered_measures_are_computed_on_the_workers(client, tmp_path):
         for name in ("contacts", "mu_used"):
             measures._REGISTRY.pop(name, None)
     with pytest.raises(ValueError, match="unknown measures"):
-        gd.score_dataset(manifest, tmp_path / "out2", client=client, measures=["min_friction"])
+        gd.score_dataset(manifest, tmp_path / "out2", client=client, measures=["no_such_measure"])
+
+
+def test_min_friction_is_a_built_in_column_when_asked_for(client, tmp_path):
+    p, n = sampled("cuboid.obj", 30, 5)
+    manifest = write_dataset(tmp_path / "data", {"c": ("cuboid.obj", {"points": p, "normals": n})})
+    out = tmp_path / "out"
+    s = gd.score_dataset(manifest, out, client=client, measures=["w1", "min_friction"], tol=TOL, chunk=8,
+                         progress=False)
+    assert s.ok and "min_friction" in gd.OPTIONAL and "min_friction" not in gd.BUILTIN
+    t = object_rows(out, "c")
+    assert t.column_names == ["object", "grasp", "w1", "min_friction"]
+    ref = gq.min_friction_batch(p, n, contact="pcwf")
+    got = t["min_friction"].to_numpy()
+    assert np.array_equal(got, ref)  # bit for bit, NaN-free: inf where no friction suffices
+    # the label agrees with the distance: force closure at mu* (1 + 1e-4), not at mu* (1 - 1e-4)
+    # (a threshold query at 0 answers "d < 0?" exactly)
+    finite = np.flatnonzero(np.isfinite(ref) & (ref > 0))[:5]
+    assert len(finite) > 0
+    for g in finite:
+        hi = gq.distance_batch(p[g:g + 1], n[g:g + 1], ref[g] * (1 + 1e-4), threshold=0.0)
+        lo = gq.distance_batch(p[g:g + 1], n[g:g + 1], ref[g] * (1 - 1e-4), threshold=0.0)
+        assert hi[0] < 0 <= lo[0], (g, ref[g], hi[0], lo[0])
 
 
 def test_the_embedded_default_starts_and_closes_a_local_cluster(tmp_path):

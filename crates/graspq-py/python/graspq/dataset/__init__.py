@@ -7,14 +7,15 @@ the output layout, the exactly-once argument and the cost model.
 * :func:`score_dataset` — the run (embedded ``LocalCluster`` or a given Dask ``Client``);
 * :func:`load_manifest`, :class:`Manifest`, :class:`ObjectEntry`, :class:`ManifestError`;
 * :class:`DatasetSummary`, :class:`DatasetError` — what a run did, the errors table's rows;
-* :func:`register_measure`, :class:`MeasureOptions` — a place for more measures;
+* :data:`BUILTIN` (the default columns), :data:`OPTIONAL` (``min_friction``, ``mu*``, when
+  asked for), :func:`register_measure`, :class:`MeasureOptions` — a place for more measures;
 * ``python -m graspq.dataset MANIFEST OUT`` — the CLI; ``python -m graspq.dataset.generate``
   — a small example dataset.
 """
 
 from .arrays import ArraysError
 from .manifest import Manifest, ManifestError, ObjectEntry, load_manifest
-from .measures import BUILTIN, MeasureOptions, register_measure, registered
+from .measures import BUILTIN, OPTIONAL, MeasureOptions, register_measure, registered
 from .run import default_chunk, local_cluster, score_dataset
 from .summary import DatasetError, DatasetSummary
 
@@ -26,6 +27,7 @@ __all__ = [
     "Manifest",
     "ManifestError",
     "MeasureOptions",
+    "OPTIONAL",
     "ObjectEntry",
     "default_chunk",
     "load_manifest",

@@ -12,10 +12,12 @@ One function may provide several columns: it is called once per chunk for all of
 
 The built-in function wraps :func:`graspq.score_batch` (ZQ eqs. 36-37 in the invariant frame
 eqs. 28-32 and GraspIt!'s eqs. 5-7, LBR's stiffness quality ``Q``) and provides ``w1``, ``wm``,
-``w1_graspit``, ``wm_graspit``, ``q`` and ``force_closure``. More measures are added with
-:func:`register_measure`; the task-measure work's minimal friction ``mu*`` is meant to go in as::
+``w1_graspit``, ``wm_graspit``, ``q`` and ``force_closure``. A second built-in, not computed unless asked for, is
+``min_friction``: the minimal friction coefficient ``mu*`` for force closure of each grasp
+(:func:`graspq.min_friction_batch`; ZQ eqs. 8, 36), the label GraspNet-1Billion gives its grasps
+by trying ten values of ``mu``. More measures are added with :func:`register_measure`, e.g.::
 
-    register_measure({"min_friction": "float64"}, min_friction_columns)
+    register_measure({"p_force_closure": "float64"}, robust_columns)
 
 The function travels to the workers with each task (pickled by reference: define it in an
 importable module, or it is pickled by value by cloudpickle), so a registration in the driver
@@ -38,10 +40,12 @@ __all__ = [
     "DTYPES",
     "MeasureFn",
     "MeasureOptions",
+    "OPTIONAL",
     "dtype_of",
     "register_measure",
     "registered",
     "resolve",
+    "min_friction_columns",
     "score_batch_columns",
 ]
 
@@ -121,12 +125,38 @@ def score_batch_columns(
     return out
 
 
-#: The built-in columns, in their default order.
+def min_friction_columns(
+    object: gq.Mesh,
+    points: npt.NDArray[np.float64],
+    normals: npt.NDArray[np.float64],
+    mu: npt.NDArray[np.float64],
+    options: MeasureOptions,
+) -> dict[str, npt.NDArray[np.generic]]:
+    """The ``min_friction`` column: ``mu*`` of every grasp (:func:`graspq.min_friction_batch`;
+    the grasps' own ``mu`` is what is computed, so it is not used; ``mu_s`` is kept for soft
+    fingers). Each value depends on its grasp alone, so it equals a direct
+    ``min_friction_batch`` call on the whole object, bit for bit."""
+    soft = options.contact in ("sfcl", "sfce")
+    return {
+        "min_friction": gq.min_friction_batch(
+            points,
+            normals,
+            contact=options.contact,  # type: ignore[arg-type]
+            mu_s=options.mu_s if soft else None,
+        )
+    }
+
+
+#: The built-in columns computed by default, in their order.
 BUILTIN: tuple[str, ...] = ("w1", "wm", "w1_graspit", "wm_graspit", "q", "force_closure")
+
+#: The built-in columns computed only when asked for.
+OPTIONAL: tuple[str, ...] = ("min_friction",)
 
 _REGISTRY: dict[str, Column] = {
     name: Column(name, "bool" if name == "force_closure" else "float64", score_batch_columns) for name in BUILTIN
 }
+_REGISTRY["min_friction"] = Column("min_friction", "float64", min_friction_columns)
 _DEFAULT: list[str] = list(BUILTIN)
 
 
