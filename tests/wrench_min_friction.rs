@@ -30,13 +30,12 @@ fn with_mu(cs: &[SpatialContact], mu: f64) -> Vec<SpatialContact> {
 }
 
 /// Force closure certified by the distance (ZQ eq. 36): its upper bound is negative. (Its
-/// `force_closure` flag is `d < 0`, an attained value: a few grasps within 1e-8 of the boundary
-/// have `d < 0 < bound`, which is no certificate either way.) Within 1e-6 of `μ*` the inner
-/// polytope needs more than the default 1000 support points, so the oracle gets 20 000, and it
-/// asks only the sign (a threshold query at 0: it stops once `bound < 0` or `d > 0`), at the
-/// width 1e-6. (A few grasps with large friction, `μ ≈ 13` with soft fingers, stop after a few
-/// iterations with `d < 0 < bound` at every width: a distance weakness, recorded in
-/// `tests/wrench_min_friction.proptest-regressions`.)
+/// `force_closure` flag is `d < 0`, the lower end of the interval.) Within 1e-6 of `μ*` the
+/// inner polytope needs more than the default 1000 support points, so the oracle gets 20 000,
+/// and it asks only the sign (a threshold query at 0: it stops once `bound < 0` or `d ≥ 0`), at
+/// the width 1e-6. (Grasps with large friction, `μ ≈ 13–26` with soft fingers, once stopped
+/// with `d < 0 < bound` at every width: GJK stalled on a degenerate corral and its interval was
+/// returned as the answer; see `a_stalled_gjk_near_the_boundary_is_settled`.)
 fn oracle() -> DistanceOptions {
     DistanceOptions {
         tol: 1e-6,
@@ -47,14 +46,14 @@ fn oracle() -> DistanceOptions {
 }
 
 /// The oracle's verdict on force closure at `mu`: `Some(true)` certified (`bound < 0`),
-/// `Some(false)` certified not (`d > 0`, attained), `None` undecided (`d ≤ 0 ≤ bound`, a
-/// distance that did not certify: never evidence against `μ*` either way).
+/// `Some(false)` certified not (`d ≥ 0`, attained; `d = 0` is the boundary, not force
+/// closure), `None` undecided (`d < 0 ≤ bound`, a distance that did not certify).
 fn verdict_spatial(cs: &[SpatialContact], mu: f64) -> Option<bool> {
     let g = SpatialGrasp::new(with_mu(cs, mu), TorqueFrame::Invariant).unwrap();
     let d = g.distance_with(Criterion::W1, &oracle());
     if d.bound < 0.0 {
         Some(true)
-    } else if d.d > 0.0 {
+    } else if d.d >= 0.0 {
         Some(false)
     } else {
         None
@@ -136,10 +135,9 @@ proptest! {
         let r = g.min_friction();
         if r.mu.is_finite() && r.mu > 0.0 {
             check_loose(&r);
-            // no certified verdict contradicts the interval (a few distances near the boundary
-            // of soft-finger grasps with μ ≈ 13 stop uncertified; see `oracle`)
-            prop_assert!(verdict_spatial(&cs, r.upper * (1.0 + 1e-6)) != Some(false), "{:?}", r);
-            prop_assert!(verdict_spatial(&cs, r.lower * (1.0 - 1e-6)) != Some(true), "{:?}", r);
+            // the oracle decides both sides, and agrees with the interval
+            prop_assert_eq!(verdict_spatial(&cs, r.upper * (1.0 + 1e-6)), Some(true), "{:?}", r);
+            prop_assert_eq!(verdict_spatial(&cs, r.lower * (1.0 - 1e-6)), Some(false), "{:?}", r);
         } else if r.mu == 0.0 {
             prop_assert!(r.certified && fc_spatial(&cs, 0.0));
         } else {
@@ -431,4 +429,92 @@ fn general_grasps_are_certified_to_1e_9() {
         certified * 100 >= 95 * finite,
         "{certified} of {finite}: {worst:?}"
     );
+}
+
+/// Two three-finger soft-finger grasps with large friction (`μ* ≈ 25.8` and `12.7`, kept in
+/// the regressions file): near `μ*` GJK stalled on a degenerate corral with its interval
+/// straddling zero and returned it as the answer, `d < 0 < bound`, "force closure", at every
+/// width and budget, on both sides of `μ*`. The inner polytope now settles the sign: force
+/// closure certified just above `μ*`, not force closure just below.
+#[test]
+fn a_stalled_gjk_near_the_boundary_is_settled() {
+    let raws: Vec<Vec<([f64; 3], [f64; 3], u8, f64)>> = vec![
+        vec![
+            (
+                [0.0, -0.8483212346505246, 0.8253972913460672],
+                [0.3486640995988463, -0.07971518008747445, 0.0],
+                0,
+                0.01,
+            ),
+            (
+                [
+                    -0.1950092642254551,
+                    0.16650545341172474,
+                    0.20776234077966685,
+                ],
+                [0.7422218512814153, -0.4947452739770701, 0.9617850474361179],
+                2,
+                0.01,
+            ),
+            (
+                [
+                    -0.2500377500981038,
+                    -0.06803955083114212,
+                    0.7646981816656954,
+                ],
+                [
+                    0.06741467486527432,
+                    -0.5577327368702326,
+                    0.41620599763589006,
+                ],
+                2,
+                0.2110585488158895,
+            ),
+        ],
+        vec![
+            (
+                [0.0, -0.6633111685696439, -0.37014864909087214],
+                [
+                    -0.27218124956646245,
+                    -0.4651434886289271,
+                    -0.1906991936829083,
+                ],
+                0,
+                0.01,
+            ),
+            (
+                [0.686977004234206, 0.032586843594313346, 0.6762829869515912],
+                [0.35719899281772, -0.44422470844273765, -0.9052697132745281],
+                2,
+                0.1333789862116601,
+            ),
+            (
+                [0.8084108298894018, 0.0, -0.0475760370134441],
+                [-0.8807476594055325, 0.2243202607225613, -0.9587552504595447],
+                2,
+                0.2834908141416039,
+            ),
+        ],
+    ];
+    for raw in raws {
+        let cs = sphere_contacts(&raw);
+        let r = SpatialGrasp::new(cs.clone(), TorqueFrame::Invariant)
+            .unwrap()
+            .min_friction();
+        check_interval(&r);
+        for tol in [1e-4, 1e-10] {
+            let opts = DistanceOptions {
+                tol,
+                ..DistanceOptions::default()
+            };
+            let at = |mu: f64| {
+                SpatialGrasp::new(with_mu(&cs, mu), TorqueFrame::Invariant)
+                    .unwrap()
+                    .distance_with(Criterion::W1, &opts)
+            };
+            let (hi, lo) = (at(r.upper * (1.0 + 1e-6)), at(r.lower * (1.0 - 1e-6)));
+            assert!(hi.force_closure && hi.bound < 0.0, "{r:?} {hi:?}");
+            assert!(!lo.force_closure && lo.d >= 0.0, "{r:?} {lo:?}");
+        }
+    }
 }

@@ -126,7 +126,9 @@ pub struct Distance<const D: usize> {
     pub d: f64,
     /// The worst direction of infinitesimal motion `u*` (unit).
     pub u: SVector<f64, D>,
-    /// Whether the grasp is force closure (certified: `bound < 0`).
+    /// Whether the grasp is force closure: `d < 0`. A certified answer has `bound < 0` too; an
+    /// uncertified interval that straddles zero (`d < 0 ≤ bound`, a budget run out) leaves it
+    /// undecided, and `bound < 0` is the certificate to check.
     pub force_closure: bool,
     /// Certified upper bound of the true distance: `d ≤ d_true ≤ bound`.
     pub bound: f64,
@@ -476,9 +478,53 @@ fn unit_distance_search<const D: usize>(
             lower,
             upper,
             iterations,
+            converged,
+        } if converged || lower > 0.0 || criterion != Criterion::W1 => {
+            return answer(lower, upper, u, set1.zero(), opts.tol, iterations);
+        }
+        // GJK stalled (a degenerate corral) with the origin within its gap of the set: its
+        // interval straddles zero and says nothing of force closure, so the inner polytope
+        // settles it, and the tighter of the two intervals is kept (both are valid).
+        Nearest::Separated {
+            u,
+            lower,
+            upper,
+            iterations,
             ..
-        } => return answer(lower, upper, u, set1.zero(), opts.tol, iterations),
+        } => {
+            let r = unit_distance_inside(cols, criterion, opts, &[], iterations);
+            let (d, du) = if lower > r.d {
+                (lower, u)
+            } else {
+                (r.d, r.u.into())
+            };
+            return answer(
+                d,
+                r.bound.min(upper),
+                du,
+                set1.zero(),
+                opts.tol,
+                r.iterations,
+            );
+        }
         Nearest::Inside { corral, iterations } => (corral, iterations),
+    };
+    unit_distance_inside(cols, criterion, opts, &corral, iterations)
+}
+
+/// The inside phase of [`unit_distance_search`]: the inner polytope from `corral` (GJK's, or
+/// none), then the polish.
+fn unit_distance_inside<const D: usize>(
+    cols: &[ContactColumns<D>],
+    criterion: Criterion,
+    opts: &DistanceOptions,
+    corral: &[[f64; D]],
+    iterations: usize,
+) -> Distance<D> {
+    let set1 = WrenchSet {
+        cols,
+        criterion: Criterion::W1,
+        cone: opts.cone,
     };
     let set = WrenchSet {
         cols,
@@ -492,7 +538,7 @@ fn unit_distance_search<const D: usize>(
     let inside = 1e-13 * set1.radius();
     // "is d < τ?" in radii: d = −r, so decided once r_lo > −τ or r_hi < −τ
     let decide = opts.threshold.map(|t| -t);
-    match inscribed_radius(&set, &corral, opts.tol, opts.max_iter, decide) {
+    match inscribed_radius(&set, corral, opts.tol, opts.max_iter, decide) {
         Inscribed::Radius {
             lower,
             upper,
