@@ -117,6 +117,9 @@ const POLISH_STEPS: usize = 12;
 /// Rounds of the fractional iteration on exact (SOCP) subproblems.
 pub(crate) const EXACT_ROUNDS: usize = 8;
 
+/// Rounds of distance probes below an upper bound wider than `1e−9` ([`probe_witness`]).
+const MAX_PROBES: usize = 3;
+
 /// Iteration limit of the fractional iteration (it usually stops after 3–8).
 const MAX_ROUNDS: usize = 60;
 
@@ -248,6 +251,25 @@ fn exact_rounds<const D: usize>(
         }
     }
     (lower, u)
+}
+
+/// A witness of "not force closure at `mu`" from a full distance that asks only the sign (a
+/// threshold query at 0, with the oracle's budget): its worst direction `u` when `d ≥ 0`
+/// (attained), with `r(u) ≥ mu` (to rounding).
+fn probe_witness<const D: usize>(cols: &[ContactColumns<D>], mu: f64) -> Option<(f64, [f64; D])> {
+    let opts = DistanceOptions {
+        tol: 1e-6,
+        max_iter: 20_000,
+        threshold: Some(0.0),
+        ..DistanceOptions::default()
+    };
+    let r = distance_of(&with_mu(cols, mu), Criterion::W1, &opts);
+    if r.d < 0.0 {
+        return None;
+    }
+    let u: [f64; D] = r.u.into();
+    let value = ratio(cols, &u);
+    (value.is_finite() && value > 0.0).then_some((value, u))
 }
 
 /// The verdict of a full distance: `Some(true)` certified force closure (`bound < 0`),
@@ -390,6 +412,7 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
     }
     let mut upper = f64::INFINITY;
     let mut flat_tried = false;
+    let mut probes = 0;
     for _ in 0..MAX_ROUNDS {
         // the fractional iteration from the witness u
         for _ in 0..MAX_ROUNDS {
@@ -428,6 +451,23 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
             (internal_force_certifies(cols, hi) || certify_closure(cols, hi, &u)).then_some(hi)
         }) {
             upper = hi;
+            // shown only above 1e-9: a distance below it may find a better witness (a maximiser
+            // none of the iterations reached), and the iteration resumes from it
+            if upper > lower * (1.0 + MIN_FRICTION_TOL) && probes < MAX_PROBES && lower > 0.0 {
+                probes += 1;
+                let better = STEPS
+                    .iter()
+                    .map(|&step| lower * (1.0 + step))
+                    .take_while(|&mu| mu < upper)
+                    .find_map(|mu| {
+                        iterations += 1;
+                        probe_witness(cols, mu).filter(|&(r, _)| r > lower)
+                    });
+                if let Some((r, v)) = better {
+                    (lower, u) = (r, v);
+                    continue;
+                }
+            }
             break;
         }
         // none did: a witness on which a contact lies flat, or the full distance a little
