@@ -101,8 +101,12 @@ fn check_loose(r: &MinFriction) {
     );
 }
 
+/// A contact as the property tests draw it: a point, a tilt of its normal, a model kind and
+/// `μ_s`.
+type RawContact = ([f64; 3], [f64; 3], u8, f64);
+
 /// Contacts on the unit sphere with inward normals tilted at random.
-fn sphere_contacts(raw: &[([f64; 3], [f64; 3], u8, f64)]) -> Vec<SpatialContact> {
+fn sphere_contacts(raw: &[RawContact]) -> Vec<SpatialContact> {
     raw.iter()
         .map(|(p, t, k, ms)| {
             let p = Vector3::from(*p);
@@ -438,7 +442,7 @@ fn general_grasps_are_certified_to_1e_9() {
 /// closure certified just above `μ*`, not force closure just below.
 #[test]
 fn a_stalled_gjk_near_the_boundary_is_settled() {
-    let raws: Vec<Vec<([f64; 3], [f64; 3], u8, f64)>> = vec![
+    let raws: Vec<Vec<RawContact>> = vec![
         vec![
             (
                 [0.0, -0.8483212346505246, 0.8253972913460672],

@@ -16,6 +16,20 @@ pub trait Projection: Sync {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)>;
 }
 
+/// A point to project must be finite (`NonFinite` names its coordinate).
+pub(crate) fn check_finite(p: &Point3<f64>) -> Result<()> {
+    for k in 0..3 {
+        if !p[k].is_finite() {
+            return Err(GraspqError::NonFinite {
+                item: "points".into(),
+                index: k,
+                value: p[k],
+            });
+        }
+    }
+    Ok(())
+}
+
 impl Projection for Mesh {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
         self.project(p).map(|sp| (sp.point, sp.normal))
@@ -26,15 +40,7 @@ impl Mesh {
     /// The closest point of the surface to `p`, with the unit inward normal of its triangle
     /// (on an edge or vertex the triangle parry reports first is used).
     pub fn project(&self, p: &Point3<f64>) -> Result<SurfacePoint> {
-        for k in 0..3 {
-            if !p[k].is_finite() {
-                return Err(GraspqError::NonFinite {
-                    item: "points".into(),
-                    index: k,
-                    value: p[k],
-                });
-            }
-        }
+        check_finite(p)?;
         Ok(self.project_unchecked(p))
     }
 

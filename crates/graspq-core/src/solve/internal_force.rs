@@ -17,13 +17,10 @@
 //! `r` is removed by the least-norm correction `δ = Mᵀ(MMᵀ)⁻¹(−r)` (`M` the matrix of all the
 //! generator columns), and the corrected forces must lie inside their cones with a margin that
 //! exceeds what the remaining rounding residual could need, `‖r'‖/σ_min(M)`.
+use super::maximise::maximise;
 use crate::wrench::contact::ContactModel;
 use crate::wrench::grasp_matrix::ContactColumns;
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
-    SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT},
-};
+use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
 use nalgebra::{DMatrix, DVector};
 
 /// One contact's variables: `f_n`, the tangential pair (if `μ > 0`), `σ` (if `μ_s > 0`), and
@@ -141,31 +138,10 @@ pub(crate) fn internal_force_certifies<const D: usize>(
         }
         cones.push(SecondOrderConeT(len));
     }
-    let a = CscMatrix::new_from_triplets(row, nvar, ri, ci, vals);
-    let p = CscMatrix::zeros((nvar, nvar));
-    let mut q = vec![0.0; nvar];
-    q[tau] = -1.0;
-    let settings = DefaultSettings {
-        verbose: false,
-        max_threads: 1,
-        tol_gap_abs: 1e-13,
-        tol_gap_rel: 1e-13,
-        tol_feas: 1e-13,
-        tol_ktratio: 1e-10,
-        ..DefaultSettings::default()
-    };
-    let Ok(mut solver) = DefaultSolver::new(&p, &q, &a, &b, &cones, settings) else {
+    let Some(x) = maximise(row, nvar, (ri, ci, vals), &b, &cones, tau) else {
         return false;
     };
-    solver.solve();
-    if !matches!(
-        solver.solution.status,
-        SolverStatus::Solved | SolverStatus::AlmostSolved
-    ) || solver.solution.x[tau] <= 0.0
-    {
-        return false;
-    }
-    verify(cols, &vars, &gens, &solver.solution.x)
+    x[tau] > 0.0 && verify(cols, &vars, &gens, &x)
 }
 
 /// The closed-form check of a candidate internal force (module docs).

@@ -9,11 +9,8 @@
 //! Used to polish the witness of the minimal friction `μ*` (`wrench::min_friction`), whose
 //! optimum is a kink where several contacts' ratios tie: the linear model is exact there to
 //! first order, so the steps converge fast where a fixed-point iteration crawls.
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
-    SupportedConeT::{NonnegativeConeT, ZeroConeT},
-};
+use super::maximise::maximise;
+use clarabel::solver::SupportedConeT::{NonnegativeConeT, ZeroConeT};
 
 /// The step `δ` and the model's value `t`, or `None` if the solver gave no answer.
 pub(crate) fn max_min_step(
@@ -73,28 +70,7 @@ pub(crate) fn max_min_step(
             nonneg += 1;
         }
     }
-    let a = CscMatrix::new_from_triplets(row, n, ri, ci, vals);
-    let p = CscMatrix::zeros((n, n));
-    let mut q = vec![0.0; n];
-    q[d] = -1.0;
     let cones = [ZeroConeT(1), NonnegativeConeT(nonneg)];
-    let settings = DefaultSettings {
-        verbose: false,
-        max_threads: 1,
-        tol_gap_abs: 1e-14,
-        tol_gap_rel: 1e-13,
-        tol_feas: 1e-13,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let x = &solver.solution.x;
-            x.iter()
-                .all(|v| v.is_finite())
-                .then(|| (x[..d].to_vec(), x[d]))
-        }
-        _ => None,
-    }
+    let x = maximise(row, n, (ri, ci, vals), &b, &cones, d)?;
+    Some((x[..d].to_vec(), x[d]))
 }

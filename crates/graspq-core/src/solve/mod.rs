@@ -3,6 +3,7 @@ pub(crate) mod contact_forces;
 pub mod enclosing;
 pub(crate) mod internal_force;
 pub(crate) mod max_min_step;
+mod maximise;
 pub(crate) mod section_support;
 pub(crate) mod separating_direction;
 

@@ -16,13 +16,10 @@
 //! An interior-point solve reaches the optimum to about `1e−12` of the data (of order one in the
 //! invariant columns), where the GJK iteration of the distance stops about `1e−8` short near
 //! `μ*`: this is what lets the fractional iteration of `μ*` close to `1e−9`.
+use super::maximise::maximise;
 use crate::wrench::contact::ContactModel;
 use crate::wrench::grasp_matrix::ContactColumns;
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
-    SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT},
-};
+use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
 
 /// One row of `A x + slack = b`: the entries `(column, value)` and `b`.
 type Row = (Vec<(usize, f64)>, f64);
@@ -110,29 +107,6 @@ pub(crate) fn separating_direction<const D: usize>(
         }
         cones.push(SecondOrderConeT(cone.len()));
     }
-    let n = D + 1;
-    let a = CscMatrix::new_from_triplets(row, n, ri, ci, vals);
-    let p = CscMatrix::zeros((n, n));
-    let mut q = vec![0.0; n];
-    q[s_col] = -1.0;
-    let settings = DefaultSettings {
-        verbose: false,
-        max_threads: 1,
-        tol_gap_abs: 1e-13,
-        tol_gap_rel: 1e-13,
-        tol_feas: 1e-13,
-        tol_ktratio: 1e-10,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let x = &solver.solution.x;
-            x.iter()
-                .all(|v| v.is_finite())
-                .then(|| (std::array::from_fn(|k| x[k]), x[s_col]))
-        }
-        _ => None,
-    }
+    let x = maximise(row, D + 1, (ri, ci, vals), &b, &cones, s_col)?;
+    Some((std::array::from_fn(|k| x[k]), x[s_col]))
 }

@@ -19,7 +19,7 @@
 //! bound of `μ*`).
 use super::contact::ContactModel;
 use super::friction_newton::{flat_rows, witness};
-use super::friction_ratio::{psi, rho, weights};
+use super::friction_ratio::{psi, rho, unit_weights};
 use super::grasp_matrix::ContactColumns;
 use super::linalg::{dot, norm};
 use super::min_friction::EXACT_ROUNDS;
@@ -132,9 +132,7 @@ pub(crate) fn flat_rounds<const D: usize>(
         let (mut mu, mut v) = (lower, *u);
         for _ in 0..EXACT_ROUNDS {
             *iterations += 1;
-            let w = weights(&rest, &v);
-            let top = w.iter().copied().fold(0.0, f64::max);
-            let w: Vec<f64> = w.iter().map(|x| x / top).collect();
+            let w = unit_weights(&rest, &v);
             let Some((next, s)) = separating_direction(&rest, mu, &w, &orth) else {
                 break;
             };

@@ -152,6 +152,14 @@ pub(crate) fn weights<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) 
     p.iter().map(|&x| 1.0 / x.max(1e-3 * top)).collect()
 }
 
+/// [`weights`] divided by the largest, so that the largest is `1` (the SOCP subproblem's data
+/// stay of order one; the maximising direction does not change).
+pub(crate) fn unit_weights<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D]) -> Vec<f64> {
+    let w = weights(cols, u);
+    let top = w.iter().copied().fold(0.0, f64::max);
+    w.iter().map(|x| x / top).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -72,7 +72,7 @@ use super::contact::ContactModel;
 use super::distance::{AUDIT_TOL, DistanceOptions, distance_of};
 use super::friction_flat::{flat_rounds, pair_witness};
 use super::friction_newton::newton_polish;
-use super::friction_ratio::{ratio, ratio_model, weights};
+use super::friction_ratio::{ratio, ratio_model, unit_weights, weights};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp, TorqueFrame};
 use super::inscribed_radius::{Inscribed, inscribed_radius};
 use super::linalg::norm;
@@ -234,9 +234,7 @@ fn exact_rounds<const D: usize>(
             break;
         }
         *iterations += 1;
-        let w = weights(cols, &u);
-        let top = w.iter().copied().fold(0.0, f64::max);
-        let w: Vec<f64> = w.iter().map(|x| x / top).collect();
+        let w = unit_weights(cols, &u);
         let Some((v, _)) = separating_direction(cols, lower, &w, &[]) else {
             break;
         };

@@ -11,8 +11,8 @@
 //! * Cylinder (its lateral surface): the height clamped to `y_range`, the cross-section as above.
 //! * Box: outside, the clamp onto the box; inside, the nearest face.
 use super::{Cuboid, Cylinder, Ellipsoid, Primitive, Sphere};
-use crate::mesh::project::Projection;
-use crate::{GraspqError, Result};
+use crate::Result;
+use crate::mesh::project::{Projection, check_finite as check};
 use nalgebra::{Point3, Vector3};
 
 /// The closest point of the ellipse or ellipsoid `Σ x_k²/e_k² = 1` to `y` (module docs).
@@ -124,20 +124,6 @@ impl Projection for Primitive {
             Primitive::Cuboid(s) => s.project_point(p),
         }
     }
-}
-
-/// A finite point.
-fn check(p: &Point3<f64>) -> Result<()> {
-    for k in 0..3 {
-        if !p[k].is_finite() {
-            return Err(GraspqError::NonFinite {
-                item: "points".into(),
-                index: k,
-                value: p[k],
-            });
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]
