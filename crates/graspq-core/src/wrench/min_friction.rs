@@ -51,7 +51,9 @@
 //! onto. Then, if that fails, a polytope built for the purpose (`certify_closure`): the support
 //! points of every contact around the worst direction `u*` of the lower bound, whose inscribed
 //! radius about the origin is positive — `0 ∈ int conv P ⊂ W_c^1(μ_hi)` (the inner-polytope
-//! certificate of ZQ eq. 36's distance, on a finite set). If both fail, the flat witnesses are
+//! certificate of ZQ eq. 36's distance, on a finite set). Where it is shown only above `1e−9`,
+//! sign-only distances at the smaller steps (`probe_witness`) look for a better witness, and
+//! the iteration resumes from one (at most three times). If both fail, the flat witnesses are
 //! tried once (the iteration resumes from a better one), then a full distance at
 //! `μ_lo(1 + 1e−3)`, which gives either a new witness or a loose upper bound
 //! (`certified = false`).
