@@ -441,4 +441,4 @@ def test_import_graspq_and_graspq_dataset_need_neither_dask_nor_pyarrow():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.strip() == str(sorted(BUILTIN))
+    assert r.stdout.strip() == str(sorted(BUILTIN + list(gd.OPTIONAL)))
