@@ -19,11 +19,10 @@
 //! bound of `μ*`).
 use super::contact::ContactModel;
 use super::friction_newton::{flat_rows, witness};
-use super::friction_ratio::{psi, rho, unit_weights};
+use super::friction_ratio::{psi, rho};
 use super::grasp_matrix::ContactColumns;
 use super::linalg::{dot, norm};
-use super::min_friction::EXACT_ROUNDS;
-use crate::solve::separating_direction;
+use super::min_friction::socp_rounds;
 use nalgebra::DMatrix;
 
 /// Flat to rounding: `|f|`, `ψ` and `μ_s|σ|` below this fraction of the contact's columns.
@@ -129,28 +128,14 @@ pub(crate) fn flat_rounds<const D: usize>(
             .map(|(_, c)| *c)
             .collect();
         let orth = flat_rows(&cols[j]);
-        let (mut mu, mut v) = (lower, *u);
-        for _ in 0..EXACT_ROUNDS {
-            *iterations += 1;
-            let w = unit_weights(&rest, &v);
-            let Some((next, s)) = separating_direction(&rest, mu, &w, &orth) else {
-                break;
-            };
-            if s.is_nan() || s <= 0.0 {
-                break;
-            }
-            let Some((r, next)) = witness(cols, &[j], &next) else {
-                break;
-            };
-            if r.is_nan() || r <= mu {
-                break;
-            }
-            let gain = r - mu;
-            (mu, v) = (r, next);
-            if gain <= 1e-13 * mu {
-                break;
-            }
-        }
+        let (mu, v) = socp_rounds(
+            &rest,
+            &orth,
+            lower,
+            *u,
+            |v| witness(cols, &[j], v),
+            iterations,
+        );
         if mu > lower && best.is_none_or(|b| mu > b.0) {
             best = Some((mu, v));
         }

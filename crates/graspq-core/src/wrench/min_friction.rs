@@ -117,7 +117,7 @@ const STEPS: [f64; 8] = [DELTA, 9e-10, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
 const POLISH_STEPS: usize = 12;
 
 /// Rounds of the fractional iteration on exact (SOCP) subproblems.
-pub(crate) const EXACT_ROUNDS: usize = 8;
+const EXACT_ROUNDS: usize = 8;
 
 /// Rounds of distance probes below an upper bound wider than `1e−9` ([`probe_witness`]).
 const MAX_PROBES: usize = 3;
@@ -227,61 +227,97 @@ fn separate<const D: usize>(
 /// `1e−13` relative. Every accepted direction is checked by the closed-form `r(u)`.
 fn exact_rounds<const D: usize>(
     cols: &[ContactColumns<D>],
-    mut lower: f64,
+    lower: f64,
+    u: [f64; D],
+    iterations: &mut usize,
+) -> (f64, [f64; D]) {
+    if !(lower > 0.0 && lower.is_finite()) {
+        return (lower, u);
+    }
+    socp_rounds(
+        cols,
+        &[],
+        lower,
+        u,
+        |v| Some((ratio(cols, v), *v)),
+        iterations,
+    )
+}
+
+/// The fractional iteration on SOCP subproblems over the contacts `sub`, with the extra
+/// conditions `e·u = 0` for `e` in `orthogonal`, from `(mu, u)`: each round maximises
+/// [`separating_direction`] at the current `mu` and moves to the direction's value as `judge`
+/// gives it (the closed-form `r` on all the grasp's contacts, with the direction it holds for),
+/// until a round gains less than `1e−13` relative, or none ([`EXACT_ROUNDS`] at most).
+pub(crate) fn socp_rounds<const D: usize>(
+    sub: &[ContactColumns<D>],
+    orthogonal: &[[f64; D]],
+    mut mu: f64,
     mut u: [f64; D],
+    judge: impl Fn(&[f64; D]) -> Option<(f64, [f64; D])>,
     iterations: &mut usize,
 ) -> (f64, [f64; D]) {
     for _ in 0..EXACT_ROUNDS {
-        if !(lower > 0.0 && lower.is_finite()) {
-            break;
-        }
         *iterations += 1;
-        let w = unit_weights(cols, &u);
-        let Some((v, _)) = separating_direction(cols, lower, &w, &[]) else {
+        let w = unit_weights(sub, &u);
+        let Some((next, s)) = separating_direction(sub, mu, &w, orthogonal) else {
             break;
         };
-        let r = ratio(cols, &v);
-        if r.is_nan() || r <= lower {
+        // s ≤ 0: some contact's weighted support is not positive at `mu`, no gain
+        if s.is_nan() || s <= 0.0 {
             break;
         }
-        let gain = r - lower;
-        (lower, u) = (r, v);
-        if gain <= 1e-13 * lower {
+        let Some((r, next)) = judge(&next) else {
+            break;
+        };
+        if r.is_nan() || r <= mu {
+            break;
+        }
+        let gain = r - mu;
+        (mu, u) = (r, next);
+        if gain <= 1e-13 * mu {
             break;
         }
     }
-    (lower, u)
+    (mu, u)
 }
 
-/// A witness of "not force closure at `mu`" from a full distance that asks only the sign (a
-/// threshold query at 0, with the oracle's budget): its worst direction `u` when `d ≥ 0`
+/// A witness of "not force closure at `mu`" from a full distance that asks only the sign
+/// ([`closure`] with the oracle's budget, [`PROBE`]): its worst direction `u` when `d ≥ 0`
 /// (attained), with `r(u) ≥ mu` (to rounding).
 fn probe_witness<const D: usize>(cols: &[ContactColumns<D>], mu: f64) -> Option<(f64, [f64; D])> {
-    let opts = DistanceOptions {
-        tol: 1e-6,
-        max_iter: 20_000,
-        threshold: Some(0.0),
-        ..DistanceOptions::default()
-    };
-    let r = distance_of(&with_mu(cols, mu), Criterion::W1, &opts);
-    if r.d < 0.0 {
+    let (Some(false), u) = closure(&with_mu(cols, mu), &PROBE) else {
         return None;
-    }
-    let u: [f64; D] = r.u.into();
+    };
     let value = ratio(cols, &u);
     (value.is_finite() && value > 0.0).then_some((value, u))
 }
 
+/// Only the sign is asked of a [`closure`] distance: it stops as soon as `[d, bound]` excludes
+/// zero.
+const SIGN: DistanceOptions = DistanceOptions {
+    cone: Cone::Exact,
+    tol: 0.5,
+    max_iter: 1000,
+    threshold: Some(0.0),
+};
+
+/// The budget of a probe ([`probe_witness`]) within `1e−9 … 1e−3` of `μ*`, where the inner
+/// polytope needs more than the default 1000 points.
+const PROBE: DistanceOptions = DistanceOptions {
+    cone: Cone::Exact,
+    tol: 1e-6,
+    max_iter: 20_000,
+    threshold: Some(0.0),
+};
+
 /// The verdict of a full distance: `Some(true)` certified force closure (`bound < 0`),
 /// `Some(false)` with a witness `u` (`d ≥ 0` attained), `None` undecided.
-fn closure<const D: usize>(cols: &[ContactColumns<D>]) -> (Option<bool>, [f64; D]) {
-    // only the sign is asked: stop as soon as [d, bound] excludes zero
-    let opts = DistanceOptions {
-        tol: 0.5,
-        threshold: Some(0.0),
-        ..DistanceOptions::default()
-    };
-    let r = distance_of(cols, Criterion::W1, &opts);
+fn closure<const D: usize>(
+    cols: &[ContactColumns<D>],
+    opts: &DistanceOptions,
+) -> (Option<bool>, [f64; D]) {
+    let r = distance_of(cols, Criterion::W1, opts);
     let u: [f64; D] = r.u.into();
     if r.bound < 0.0 {
         (Some(true), u)
@@ -367,7 +403,7 @@ fn needs_infinite_friction<const D: usize>(cols: &[ContactColumns<D>]) -> bool {
             }
         }
     }
-    closure(&pts).0 != Some(true)
+    closure(&pts, &SIGN).0 != Some(true)
 }
 
 /// `μ*` of the contacts' columns (module docs).
@@ -398,7 +434,7 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
         }
         (None, _) => {
             iterations += 1;
-            match closure(&with_mu(cols, 0.0)) {
+            match closure(&with_mu(cols, 0.0), &SIGN) {
                 (Some(true), _) => return done(0.0, 0.0, iterations),
                 (_, u) => (ratio(cols, &u).max(0.0), u),
             }
@@ -481,7 +517,7 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
         }
         let hi = if lower > 0.0 { lower * 1.001 } else { 1e-3 };
         iterations += 1;
-        match closure(&with_mu(cols, hi)) {
+        match closure(&with_mu(cols, hi), &SIGN) {
             (Some(true), _) => {
                 upper = hi;
                 break;
@@ -493,7 +529,7 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
                 for _ in 0..60 {
                     h *= 2.0;
                     iterations += 1;
-                    if closure(&with_mu(cols, h)).0 == Some(true) {
+                    if closure(&with_mu(cols, h), &SIGN).0 == Some(true) {
                         upper = h;
                         break;
                     }
