@@ -15,7 +15,7 @@
 //!
 //! The solver's answer is only a candidate. It is checked in closed form: its equality residual
 //! `r` is removed by the least-norm correction `δ = Mᵀ(MMᵀ)⁻¹(−r)` (`M` the matrix of all the
-//! generator columns), and the corrected forces must lie inside their cones with a margin that
+//! generator columns, solved by its SVD), and the corrected forces must lie inside their cones with a margin that
 //! exceeds what the remaining rounding residual could need, `‖r'‖/σ_min(M)`.
 use super::maximise::maximise;
 use crate::wrench::contact::ContactModel;
@@ -155,19 +155,19 @@ fn verify<const D: usize>(
     let residual = |x: &[f64]| -> DVector<f64> {
         DVector::from_fn(D, |r, _| gens.iter().map(|(k, col)| col[r] * x[*k]).sum())
     };
-    let svd = m.clone().svd(true, true);
+    if gens.len() < D {
+        return false; // fewer columns than wrench dimensions: never onto
+    }
+    let svd = m.svd(true, true);
     let s = &svd.singular_values;
     let (smax, smin) = (s.max(), s.min());
-    if smin.is_nan() || smin <= 1e-12 * smax || gens.len() < D {
+    if smin.is_nan() || smin <= 1e-12 * smax {
         return false; // not onto (to rounding): never force closure
     }
-    let Some(y) = (&m * m.transpose())
-        .cholesky()
-        .map(|ch| ch.solve(&(-residual(x))))
-    else {
+    // the least-norm correction, from the same factorisation (M is onto)
+    let Ok(delta) = svd.solve(&(-residual(x)), 0.0) else {
         return false;
     };
-    let delta = m.transpose() * y;
     let mut xc = x.to_vec();
     for (j, (k, _)) in gens.iter().enumerate() {
         xc[*k] += delta[j];
