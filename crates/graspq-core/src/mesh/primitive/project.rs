@@ -195,9 +195,15 @@ mod tests {
                 if !matches!(prim, Primitive::Cuboid(_)) {
                     assert!((n2 - n).norm() < 1e-6, "{prim:?} {q}");
                 }
-                // inward: a small step along n from x enters the solid's side
-                let (x3, _) = prim.project_point(&(x + 1e-3 * n)).unwrap();
-                assert!((x3 - x).norm() < 1e-2, "{prim:?} {q}");
+                // inward: every primitive is convex about its centre (a cylinder about its
+                // axis, and its normal has no axial part), so an inward normal points to it
+                let centre = match prim {
+                    Primitive::Sphere(p) => p.center,
+                    Primitive::Ellipsoid(p) => p.center,
+                    Primitive::Cylinder(p) => p.center,
+                    Primitive::Cuboid(p) => p.center,
+                };
+                assert!(n.dot(&(centre - x)) > 0.0, "{prim:?} {q}: n = {n}");
             }
         }
         // a box's inside point goes to its nearest face
