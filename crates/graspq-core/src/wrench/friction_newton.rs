@@ -200,6 +200,20 @@ fn chosen<const D: usize>(
     Some((p, t))
 }
 
+/// The pieces and ties of a guess at one iterate (computed once per iterate: the residual and
+/// the Jacobian there share it).
+type Model<const D: usize> = (Vec<Piece<D>>, Vec<Tie<D>>);
+
+/// The [`Model`] at the iterate `x = (u, …)`.
+fn model_at<const D: usize>(
+    cols: &[ContactColumns<D>],
+    g: &Guess<D>,
+    x: &DVector<f64>,
+) -> Option<Model<D>> {
+    let u: [f64; D] = std::array::from_fn(|r| x[r]);
+    chosen(cols, &u, g)
+}
+
 /// The gradients of the linear conditions at `u`: the μ-free ties, then the flat rows.
 fn linear_grads<const D: usize>(ties: &[Tie<D>], g: &Guess<D>) -> Vec<[f64; D]> {
     ties.iter()
@@ -289,9 +303,13 @@ fn kkt_newton<const D: usize>(
         x[D + 1 + c] = mult[c];
     }
     let mut best: Option<(f64, [f64; D])> = None;
-    let mut res = residual(cols, g, &x)?;
+    let mut model = (pieces, ties);
+    let mut res = residual(g, &x, &model);
+    if !res.iter().all(|v| v.is_finite()) {
+        return None;
+    }
     for _ in 0..STEPS {
-        let jac = jacobian(cols, g, &x)?;
+        let jac = jacobian(g, &x, &model)?;
         let Ok(dx) = jac.svd(true, true).solve(&(-&res), 1e-15) else {
             break;
         };
@@ -300,17 +318,18 @@ fn kkt_newton<const D: usize>(
         let mut next = None;
         while step > 1e-3 {
             let y = &x + step * &dx;
-            if let Some(ry) = residual(cols, g, &y)
-                && ry.norm() < res.norm()
-            {
-                next = Some((y, ry));
-                break;
+            if let Some(my) = model_at(cols, g, &y) {
+                let ry = residual(g, &y, &my);
+                if ry.iter().all(|v| v.is_finite()) && ry.norm() < res.norm() {
+                    next = Some((y, ry, my));
+                    break;
+                }
             }
             step *= 0.5;
         }
-        let Some((y, ry)) = next else { break };
+        let Some((y, ry, my)) = next else { break };
         let still = (step * dx.rows(0, D).norm()) <= 1e-16;
-        (x, res) = (y, ry);
+        (x, res, model) = (y, ry, my);
         let v: [f64; D] = std::array::from_fn(|r| x[r]);
         if let Some(found) = witness(cols, &g.flat, &v)
             && best.is_none_or(|b| found.0 > b.0)
@@ -325,14 +344,10 @@ fn kkt_newton<const D: usize>(
 }
 
 /// The KKT residual at `x = (u, t, λ, κ, η, ν)` (module docs).
-fn residual<const D: usize>(
-    cols: &[ContactColumns<D>],
-    g: &Guess<D>,
-    x: &DVector<f64>,
-) -> Option<DVector<f64>> {
+fn residual<const D: usize>(g: &Guess<D>, x: &DVector<f64>, model: &Model<D>) -> DVector<f64> {
     let u: [f64; D] = std::array::from_fn(|r| x[r]);
-    let (pieces, ties) = chosen(cols, &u, g)?;
-    let lin = linear_grads(&ties, g);
+    let (pieces, ties) = model;
+    let lin = linear_grads(ties, g);
     let (k, l) = (pieces.len(), lin.len());
     let nu = x[D + 1 + k + l];
     let mut f = DVector::<f64>::zeros(D + 1 + k + l + 1);
@@ -357,18 +372,18 @@ fn residual<const D: usize>(
         f[D + 1 + k + ties.len() + c] = dot(e, &u);
     }
     f[D + 1 + k + l] = u.iter().map(|v| v * v).sum::<f64>() - 1.0;
-    f.iter().all(|v| v.is_finite()).then_some(f)
+    f
 }
 
 /// The Jacobian of [`residual`] in `x` (rows in its order, columns `u, t, λ, κ, η, ν`).
 fn jacobian<const D: usize>(
-    cols: &[ContactColumns<D>],
     g: &Guess<D>,
     x: &DVector<f64>,
+    model: &Model<D>,
 ) -> Option<DMatrix<f64>> {
     let u: [f64; D] = std::array::from_fn(|r| x[r]);
-    let (pieces, ties) = chosen(cols, &u, g)?;
-    let lin = linear_grads(&ties, g);
+    let (pieces, ties) = model;
+    let lin = linear_grads(ties, g);
     let (k, l) = (pieces.len(), lin.len());
     let n = D + 1 + k + l + 1;
     let nu = x[D + 1 + k + l];
