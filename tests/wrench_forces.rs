@@ -395,6 +395,16 @@ fn moved(g: &SpatialGrasp, rot: &Rotation3<f64>, p: Vector3<f64>, lambda: f64) -
     SpatialGrasp::new(c, TorqueFrame::Invariant).unwrap()
 }
 
+/// Two answers of the same problem posed in two frames or units agree: to 1e-7 relative, or
+/// within their solvers' reported gaps. The second matters for a ray that barely leaves the
+/// origin (`t = 7e-6` for a frictionless grasp and a load it can hardly push along, seed 733):
+/// clarabel's tolerance is relative to the problem's scale (order one), so such a `t` is
+/// accurate to `gap ≈ 1e-11` absolute, 2e-6 of itself, and a change of unit that is not a power
+/// of two (the scaling of the torque rows rounds to one) moves it within that gap.
+fn agree(a: f64, gap_a: f64, b: f64, gap_b: f64) -> bool {
+    rel(a, b) < 1e-7 || (a - b).abs() <= gap_a + gap_b
+}
+
 fn moved_wrench(w: &[f64; 6], rot: &Rotation3<f64>, lambda: f64) -> [f64; 6] {
     let f = rot * Vector3::new(w[0], w[1], w[2]);
     let t = rot * Vector3::new(w[3], w[4], w[5]) * lambda;
@@ -430,15 +440,15 @@ proptest! {
         let wm = moved_wrench(&w, &rot, 1.0);
         let t1 = gm.ray(&wm, Some(am), crit).unwrap();
         let f1 = gm.contact_forces(&wm, Some(am), obj).unwrap();
-        prop_assert!(rel(t1.t, t0.t) < 1e-7, "{} vs {}", t1.t, t0.t);
-        prop_assert!(rel(f1.value, f0.value) < 1e-7, "{} vs {}", f1.value, f0.value);
+        prop_assert!(agree(t1.t, t1.gap, t0.t, t0.gap), "{} vs {}", t1.t, t0.t);
+        prop_assert!(agree(f1.value, f1.gap, f0.value, f0.gap), "{} vs {}", f1.value, f0.value);
         // change of length unit by λ: torques (and μ_s) times λ, t and forces unchanged
         let lambda = 10f64.powf(log_lambda);
         let gs = moved(&g, &Rotation3::identity(), Vector3::zeros(), lambda);
         let ws = moved_wrench(&w, &Rotation3::identity(), lambda);
         let t2 = gs.ray(&ws, Some(about * lambda), crit).unwrap();
         let f2 = gs.contact_forces(&ws, Some(about * lambda), obj).unwrap();
-        prop_assert!(rel(t2.t, t0.t) < 1e-7, "{} vs {}", t2.t, t0.t);
-        prop_assert!(rel(f2.value, f0.value) < 1e-7, "{} vs {}", f2.value, f0.value);
+        prop_assert!(agree(t2.t, t2.gap, t0.t, t0.gap), "{} vs {}", t2.t, t0.t);
+        prop_assert!(agree(f2.value, f2.gap, f0.value, f0.gap), "{} vs {}", f2.value, f0.value);
     }
 }

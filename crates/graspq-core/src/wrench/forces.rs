@@ -17,7 +17,15 @@
 //! Both are second-order cone programs solved by clarabel in [`crate::solve`]; `gap` is
 //! `|primal − dual objective|` in the user's units, `solved` whether the solver met its full
 //! (relative 1e-10) tolerance. The answers are invariant under a rigid motion of the contacts,
-//! `about` and the wrench together, and scale exactly with the units.
+//! `about` and the wrench together, and scale with the units, to within `gap`.
+//!
+//! The tolerance is relative to the problem's scale, not to `t`: the data are scaled to order
+//! one (module `solve::contact_forces`), so `t` is accurate to about `1e-10` of the `t` of a
+//! load the grasp resists easily. A ray that barely leaves the origin (a load the grasp can
+//! hardly push along, e.g. `t = 7e-6` on a frictionless grasp) is accurate to its `gap`
+//! (`≈ 1e-11`), which is `2e-6` of itself; a change of unit that is not a power of two moves it
+//! within that gap. `contact_forces` of the opposite load gives `1/t` to about `1e-11` of
+//! itself there (`tests/wrench_forces.rs`).
 use super::aggregate::Criterion;
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use crate::error::{GraspqError, Result};
