@@ -1,9 +1,15 @@
 //! Criterion benches of issue 15's minimal friction `μ*` and robust quality against one
-//! distance of the same grasp: a 4-contact PCwF grasp (μ = 0.5, points on the unit sphere,
-//! inward normals tilted at random), the single `W_c^1` distance (default options), `μ*`, and
-//! the robust quality with 100 samples on one thread, and the distances of the same 100
-//! perturbed grasps solved one by one (what the robust quality adds to them). The performance
-//! targets are `μ* ≤ 20` and `100 samples ≤ 100` single distances' time.
+//! distance of the same grasps: 4-contact PCwF grasps (μ = 0.5, points on the unit sphere,
+//! inward normals tilted at random), force closure with a finite `μ*`.
+//!
+//! * `friction_m4`: 8 grasps per iteration, the single `W_c^1` distance (default options) and
+//!   `μ*` (target `μ* ≤ 20` distances);
+//! * `robust_m4`: 32 grasps per iteration, the single distance again, the robust quality with
+//!   100 samples on one thread, and the distances of the same 100 perturbed grasps solved one
+//!   by one (what the robust quality adds to them). Target: 100 samples `≤ 100` distances.
+//!   Per grasp the ratio is skewed (a grasp that is cheap to certify has dearer neighbours, and
+//!   the reverse: from 0.6 to 2.5 for the middle 80 % of grasps), so a handful of grasps does
+//!   not measure it; 8 gave 1.4 to 1.7, 200 gave 1.05.
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspq::control::Control;
 use graspq::wrench::Criterion as Crit;
@@ -57,6 +63,35 @@ fn friction(c: &mut Criterion) {
             }
         })
     });
+    group.finish();
+
+    // the robust quality over more grasps: its cost per grasp is a ratio of skewed costs
+    // ROBUST_GRASPS=200 for a wider set (about a minute per bench)
+    let count = std::env::var("ROBUST_GRASPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(32);
+    let gs = grasps(count, 4);
+    let mut group = c.benchmark_group("robust_m4");
+    group.sample_size(10);
+    group.bench_function("distance_w1", |b| {
+        b.iter(|| {
+            for g in &gs {
+                black_box(g.distance(Crit::W1));
+            }
+        })
+    });
+    // the same pattern as the robust loop (100 distances of one grasp in a row, then the
+    // next grasp): the nominal distance with the caches as warm as the samples find them
+    group.bench_function("distance_w1_100_times_each", |b| {
+        b.iter(|| {
+            for g in &gs {
+                for _ in 0..100 {
+                    black_box(g.distance(Crit::W1));
+                }
+            }
+        })
+    });
     let noise = Noise {
         position_sigma: 0.01,
         normal_sigma: 0.05,
@@ -64,7 +99,6 @@ fn friction(c: &mut Criterion) {
         samples: 100,
         seed: 1,
     };
-    group.sample_size(10);
     group.bench_function("robust_quality_100_samples_1_thread", |b| {
         b.iter(|| {
             for g in &gs {
