@@ -285,3 +285,117 @@ fn results_do_not_depend_on_what_the_thread_computed_before() {
     assert!(fresh6.iter().filter(|d| d.0.force_closure).count() >= 3);
     assert!(fresh3.iter().any(|d| d.force_closure));
 }
+
+/// A contact as `(point, inward normal, model)`.
+type Raw = ([f64; 3], [f64; 3], ContactModel);
+
+/// Two soft-finger grasps of a seeded random sweep (6000 distances, 3–12 contacts) whose audit
+/// `W_c^M` search queried a sliver facet of its inner polytope in the direction of the facet's
+/// nearest point, got a support point that did not lie beyond the facet's hyperplane, and
+/// inserted it anyway, into a facet that could not see it: the same point came back at every
+/// step and the search spent its whole budget (1 006 support points, and 1 007 uncertified for
+/// the first grasp; 127 and 243 once the facet's own normal is queried instead).
+#[test]
+fn a_sliver_facet_does_not_spend_the_whole_budget() {
+    let sfcl = ContactModel::Sfcl { mu: 0.5, mu_s: 0.1 };
+    let sfce = ContactModel::Sfce { mu: 0.5, mu_s: 0.1 };
+    let pcwf = ContactModel::Pcwf { mu: 0.5 };
+    let grasps: [Vec<Raw>; 2] = [
+        vec![
+            (
+                [0.41820778088622557, -0.5024463252288168, 0.7567363756753581],
+                [-0.4612399717119809, 0.3036576503590691, -0.8336964194918558],
+                sfcl,
+            ),
+            (
+                [
+                    0.35396000476164996,
+                    -0.4827323201859338,
+                    -0.8010504491460184,
+                ],
+                [-0.2378349356596566, 0.5530905787739555, 0.7984518489246913],
+                pcwf,
+            ),
+            (
+                [
+                    0.14118878988058425,
+                    -0.3030597247268018,
+                    -0.9424545234973256,
+                ],
+                [-0.01952078168330988, 0.2196047281911215, 0.9753936141059036],
+                sfce,
+            ),
+        ],
+        vec![
+            (
+                [
+                    -0.46557502486602625,
+                    -0.8092155847868399,
+                    -0.35834345753633035,
+                ],
+                [0.5758712141163372, 0.8026665861416359, 0.15523754779017773],
+                sfcl,
+            ),
+            (
+                [
+                    0.00040973088532413184,
+                    0.42684132907465516,
+                    0.904326441012527,
+                ],
+                [
+                    0.08652802230332252,
+                    -0.5075973754041717,
+                    -0.8572384766440854,
+                ],
+                sfcl,
+            ),
+            (
+                [
+                    -0.7846547549268886,
+                    -0.4486241761925484,
+                    0.42784724389223483,
+                ],
+                [
+                    0.8396168838941935,
+                    0.31924352177176396,
+                    -0.43946224193503325,
+                ],
+                pcwf,
+            ),
+            (
+                [
+                    -0.08682521491934832,
+                    -0.6036093999286798,
+                    -0.7925383740690088,
+                ],
+                [0.05386209093803062, 0.4990753739484241, 0.8648830246212629],
+                sfcl,
+            ),
+        ],
+    ];
+    for (k, cs) in grasps.iter().enumerate() {
+        let cs: Vec<SpatialContact> = cs
+            .iter()
+            .map(|(p, n, m)| {
+                SpatialContact::new(Vector3::from(*p), Vector3::from(*n), *m, None).unwrap()
+            })
+            .collect();
+        let g = SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap();
+        let audit = g.distance_with(Criterion::WM, &DistanceOptions::audit());
+        assert!(
+            audit.certified && audit.force_closure,
+            "grasp {k}: {audit:?}"
+        );
+        assert!(
+            audit.iterations < 500,
+            "grasp {k}: {} support points",
+            audit.iterations
+        );
+        // the default width's interval holds the audit value
+        let r = g.distance_with(Criterion::WM, &DistanceOptions::default());
+        assert!(
+            r.d <= audit.bound + 1e-12 && audit.d <= r.bound + 1e-12,
+            "grasp {k}: {r:?}"
+        );
+    }
+}

@@ -167,6 +167,33 @@ pub fn inscribed_radius<const D: usize>(
         // of the touching contacts' support points) holds many support points on one
         // hyperplane, and counting its facets visible would rebuild the whole face at every
         // insertion — hundreds of facets late in a search; 2.6× the time on 4-contact `W_c^1`.
+        // A sliver facet is queried in the direction of its simplex's nearest point, whose
+        // support point need not lie beyond the facet's own hyperplane; inserted there, it would
+        // be forced onto a facet that cannot see it (the seed of the insertion) and make the
+        // polytope non-convex. Then the support point in the facet's normal is taken instead,
+        // and a facet that cannot see that one either lies on the boundary of `W` to rounding:
+        // its offset is final (a floor).
+        let (plane, low) = {
+            let fa = &hull.facets[f as usize];
+            (fa.normal, fa.low)
+        };
+        let x = if dot(&plane, &x) > low + eps {
+            Some(x)
+        } else {
+            let (hn, xn) = set.support(&plane);
+            if hn < upper {
+                upper = hn;
+                best_nu = plane;
+                hull.freeze = upper - tol * upper.abs();
+            }
+            (dot(&plane, &xn) > low + eps).then_some(xn)
+        };
+        let Some(x) = x else {
+            hull.retire(f);
+            floor = floor.min(offset);
+            it += 1;
+            continue;
+        };
         let mut inserted = hull.insert(x, f, -eps, lower) || hull.insert(x, f, eps, lower);
         // A degenerate update (many support points on one hyperplane, e.g. symmetric grasps):
         // retry with support points in slightly tilted directions — still points of W.
