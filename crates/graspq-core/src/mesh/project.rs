@@ -1,5 +1,6 @@
 //! Projection of arbitrary points onto the mesh surface: the closest surface point (parry's BVH
 //! descent) with the inward normal of the triangle it lies on.
+use super::primitive::check_point;
 use super::sample::SurfacePoint;
 use super::triangle_mesh::Mesh;
 use crate::{GraspqError, Result};
@@ -16,20 +17,6 @@ pub trait Projection: Sync {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)>;
 }
 
-/// A point to project must be finite (`NonFinite` names its coordinate).
-pub(crate) fn check_finite(p: &Point3<f64>) -> Result<()> {
-    for k in 0..3 {
-        if !p[k].is_finite() {
-            return Err(GraspqError::NonFinite {
-                item: "points".into(),
-                index: k,
-                value: p[k],
-            });
-        }
-    }
-    Ok(())
-}
-
 impl Projection for Mesh {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
         self.project(p).map(|sp| (sp.point, sp.normal))
@@ -40,7 +27,7 @@ impl Mesh {
     /// The closest point of the surface to `p`, with the unit inward normal of its triangle
     /// (on an edge or vertex the triangle parry reports first is used).
     pub fn project(&self, p: &Point3<f64>) -> Result<SurfacePoint> {
-        check_finite(p)?;
+        check_point("points", p)?;
         Ok(self.project_unchecked(p))
     }
 

@@ -11,4 +11,5 @@ pub use cuboid::Cuboid;
 pub use cylinder::Cylinder;
 pub use ellipsoid::Ellipsoid;
 pub use sphere::Sphere;
+pub(crate) use surface::check_point;
 pub use surface::{Primitive, Surface};

@@ -10,9 +10,10 @@
 //!   orthant; a zero coordinate is lifted to `1e−12` of the size (both sides are closest there).
 //! * Cylinder (its lateral surface): the height clamped to `y_range`, the cross-section as above.
 //! * Box: outside, the clamp onto the box; inside, the nearest face.
+use super::surface::check_point;
 use super::{Cuboid, Cylinder, Ellipsoid, Primitive, Sphere};
 use crate::Result;
-use crate::mesh::project::{Projection, check_finite as check};
+use crate::mesh::project::Projection;
 use nalgebra::{Point3, Vector3};
 
 /// The closest point of the ellipse or ellipsoid `Σ x_k²/e_k² = 1` to `y` (module docs).
@@ -58,7 +59,7 @@ fn quadric_inward<const N: usize>(e: [f64; N], x: [f64; N]) -> [f64; N] {
 
 impl Projection for Sphere {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
-        check(p)?;
+        check_point("points", p)?;
         let d = p - self.center;
         let dir = if d.norm() > 0.0 {
             d.normalize()
@@ -71,7 +72,7 @@ impl Projection for Sphere {
 
 impl Projection for Ellipsoid {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
-        check(p)?;
+        check_point("points", p)?;
         let q = self.rotation.inverse() * (p - self.center);
         let e: [f64; 3] = self.semi_axes.into();
         let x = closest_on_quadric(e, q.into());
@@ -85,7 +86,7 @@ impl Projection for Ellipsoid {
 
 impl Projection for Cylinder {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
-        check(p)?;
+        check_point("points", p)?;
         let q = self.rotation.inverse() * (p - self.center);
         let e = [self.radii.x, self.radii.y];
         let x = closest_on_quadric(e, [q.x, q.z]);
@@ -100,7 +101,7 @@ impl Projection for Cylinder {
 
 impl Projection for Cuboid {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {
-        check(p)?;
+        check_point("points", p)?;
         let q = self.rotation.inverse() * (p - self.center);
         let h = self.half_extents;
         // the face: outside, the axis of largest excess; inside, the nearest face

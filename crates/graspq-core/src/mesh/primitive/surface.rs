@@ -66,7 +66,8 @@ pub(crate) fn check_positive(item: &str, values: &[f64]) -> Result<()> {
     Ok(())
 }
 
-/// Checks a centre point.
+/// Checks that a point is finite (`NonFinite` names `item` and the coordinate): a primitive's
+/// centre, or a point to project onto a surface.
 pub(crate) fn check_point(item: &str, p: &Point3<f64>) -> Result<()> {
     for k in 0..3 {
         if !p[k].is_finite() {
