@@ -18,12 +18,7 @@ fn spatial_model(kind: u8, mu: f64, mu_s: f64) -> ContactModel {
 fn with_mu(cs: &[SpatialContact], mu: f64) -> Vec<SpatialContact> {
     cs.iter()
         .map(|c| SpatialContact {
-            model: match c.model {
-                ContactModel::Fpc => ContactModel::Fpc,
-                ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
-                ContactModel::Sfcl { mu_s, .. } => ContactModel::Sfcl { mu, mu_s },
-                ContactModel::Sfce { mu_s, .. } => ContactModel::Sfce { mu, mu_s },
-            },
+            model: c.model.with_mu(mu),
             ..*c
         })
         .collect()

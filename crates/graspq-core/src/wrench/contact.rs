@@ -83,6 +83,22 @@ impl ContactModel {
         }
     }
 
+    /// The same model with friction coefficient `mu` and torsional coefficient `mu_s` where it
+    /// has them (FPC stays frictionless; PCwF has no `μ_s`).
+    pub fn with_coefficients(&self, mu: f64, mu_s: f64) -> ContactModel {
+        match *self {
+            ContactModel::Fpc => ContactModel::Fpc,
+            ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
+            ContactModel::Sfcl { .. } => ContactModel::Sfcl { mu, mu_s },
+            ContactModel::Sfce { .. } => ContactModel::Sfce { mu, mu_s },
+        }
+    }
+
+    /// The same model with friction coefficient `mu` (FPC stays frictionless; `μ_s` is kept).
+    pub fn with_mu(&self, mu: f64) -> ContactModel {
+        self.with_coefficients(mu, self.mu_s())
+    }
+
     /// Checks `μ ≥ 0`, `μ_s ≥ 0`, both finite; `index` names the contact in errors. (How large
     /// they may be relative to the contact's normal wrench is checked where the grasp is built,
     /// see [`crate::wrench::grasp_matrix`].)
@@ -324,6 +340,27 @@ impl PlanarContact {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn with_mu_replaces_friction_only_where_there_is_friction() {
+        assert_eq!(ContactModel::Fpc.with_mu(0.7), ContactModel::Fpc);
+        assert_eq!(
+            ContactModel::Pcwf { mu: 0.2 }.with_mu(0.7),
+            ContactModel::Pcwf { mu: 0.7 }
+        );
+        assert_eq!(
+            ContactModel::Sfcl { mu: 0.2, mu_s: 0.1 }.with_mu(0.7),
+            ContactModel::Sfcl { mu: 0.7, mu_s: 0.1 }
+        );
+        assert_eq!(
+            ContactModel::Sfce { mu: 0.2, mu_s: 0.1 }.with_coefficients(0.7, 0.3),
+            ContactModel::Sfce { mu: 0.7, mu_s: 0.3 }
+        );
+        assert_eq!(
+            ContactModel::Pcwf { mu: 0.2 }.with_coefficients(0.7, 0.3),
+            ContactModel::Pcwf { mu: 0.7 }
+        );
+    }
 
     #[test]
     fn default_tangent_completes_a_right_handed_frame() {

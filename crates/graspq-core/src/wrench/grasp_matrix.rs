@@ -122,12 +122,7 @@ impl<const D: usize> ContactColumns<D> {
             out.s = times(&self.s, p);
             mu_s = m;
         }
-        out.model = match self.model {
-            ContactModel::Fpc => ContactModel::Fpc,
-            ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
-            ContactModel::Sfcl { .. } => ContactModel::Sfcl { mu, mu_s },
-            ContactModel::Sfce { .. } => ContactModel::Sfce { mu, mu_s },
-        };
+        out.model = self.model.with_coefficients(mu, mu_s);
         out
     }
 

@@ -129,12 +129,7 @@ const MAX_ROUNDS: usize = 60;
 fn with_mu<const D: usize>(cols: &[ContactColumns<D>], mu: f64) -> Vec<ContactColumns<D>> {
     cols.iter()
         .map(|c| ContactColumns {
-            model: match c.model {
-                ContactModel::Fpc => ContactModel::Fpc,
-                ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
-                ContactModel::Sfcl { mu_s, .. } => ContactModel::Sfcl { mu, mu_s },
-                ContactModel::Sfce { mu_s, .. } => ContactModel::Sfce { mu, mu_s },
-            },
+            model: c.model.with_mu(mu),
             ..*c
         })
         .collect()

@@ -32,9 +32,7 @@
 //! sample order, so the result does not depend on the schedule.
 use super::aggregate::Criterion;
 use super::batch::{BatchSpec, Built, batch_builder, shared_pool};
-use super::contact::{
-    ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal,
-};
+use super::contact::{PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
 use super::distance::DistanceOptions;
 use super::grasp_matrix::{PlanarGrasp, SpatialGrasp};
 use crate::control::Control;
@@ -208,13 +206,9 @@ fn perturb_spatial(
                 n = (n + noise.normal_sigma * (g - g.dot(&n) * n)).normalize();
                 tangent = tangent_from_normal(&n);
             }
-            let mu = (c.model.mu() + noise.mu_sigma * g_mu).max(0.0);
-            let model = match c.model {
-                ContactModel::Fpc => ContactModel::Fpc,
-                ContactModel::Pcwf { .. } => ContactModel::Pcwf { mu },
-                ContactModel::Sfcl { mu_s, .. } => ContactModel::Sfcl { mu, mu_s },
-                ContactModel::Sfce { mu_s, .. } => ContactModel::Sfce { mu, mu_s },
-            };
+            let model = c
+                .model
+                .with_mu((c.model.mu() + noise.mu_sigma * g_mu).max(0.0));
             Ok(SpatialContact {
                 point,
                 normal: n,
