@@ -218,8 +218,8 @@ mod tests {
         assert!(!internal_force_certifies(cols, 0.1));
     }
 
-    /// Two point contacts in space are never force closure: the grasp matrix is onto, but the
-    /// twist about their line is free (no internal force is strictly inside, whatever `μ`).
+    /// Two point contacts in space are never force closure, whatever `μ`: no contact force
+    /// makes a torque about the line through them, so the grasp matrix is not onto.
     #[test]
     fn two_point_contacts_are_never_shown() {
         let cs = vec![

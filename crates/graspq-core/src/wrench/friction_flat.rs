@@ -19,9 +19,8 @@
 //! bound of `μ*`).
 use super::contact::ContactModel;
 use super::friction_newton::{flat_rows, witness};
-use super::friction_ratio::{psi, rho};
+use super::friction_ratio::{flatness, rho};
 use super::grasp_matrix::ContactColumns;
-use super::linalg::{dot, norm};
 use super::min_friction::socp_rounds;
 use nalgebra::DMatrix;
 
@@ -30,16 +29,7 @@ const FLAT: f64 = 1e-12;
 
 /// Whether contact `c` lies flat on `u⊥` to rounding.
 fn is_flat<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> bool {
-    let size = [
-        norm(&c.a),
-        norm(&c.b),
-        norm(&c.c),
-        c.model.mu_s() * norm(&c.s),
-    ]
-    .into_iter()
-    .fold(0.0, f64::max);
-    let spin = c.model.mu_s() * dot(&c.s, u).abs();
-    dot(&c.a, u).abs().max(psi(c, u)).max(spin) <= FLAT * size
+    flatness(c, u) <= FLAT
 }
 
 /// `min_{i ∉ flat} ρ_i(u)` when the contacts of `flat` lie flat on `u⊥` to rounding.
@@ -146,6 +136,7 @@ pub(crate) fn flat_rounds<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::wrench::linalg::norm;
     use crate::wrench::{SpatialContact, SpatialGrasp, TorqueFrame};
     use nalgebra::Vector3;
 

@@ -27,9 +27,9 @@
 //! at a few sizes `ε`. Every candidate is judged only by the closed-form `r(u)`, so the lower
 //! bound stays certified whatever Newton does.
 use super::contact::ContactModel;
-use super::friction_ratio::{Piece, Tie, psi, ratio, ratio_model};
+use super::friction_ratio::{Piece, Tie, flatness, psi, ratio, ratio_model};
 use super::grasp_matrix::ContactColumns;
-use super::linalg::{dot, norm};
+use super::linalg::{dot, norm, unit};
 use nalgebra::{DMatrix, DVector};
 
 /// The widths (relative to `r(u)`) within which a contact counts as tied, or (relative to its
@@ -63,12 +63,7 @@ pub(crate) fn flat_rows<const D: usize>(c: &ContactColumns<D>) -> Vec<[f64; D]> 
     if c.model.is_soft() && c.model.mu_s() > 0.0 {
         v.push(c.s);
     }
-    v.into_iter()
-        .filter_map(|e| {
-            let n = norm(&e);
-            (n > 0.0 && n.is_finite()).then(|| e.map(|x| x / n))
-        })
-        .collect()
+    v.iter().filter_map(unit).collect()
 }
 
 /// The guess at `u` for a width (module docs), at most `D` conditions besides the sphere.
@@ -78,13 +73,7 @@ fn guess<const D: usize>(cols: &[ContactColumns<D>], r: f64, u: &[f64; D], width
         .iter()
         .enumerate()
         .filter(|(_, c)| c.model != ContactModel::Fpc)
-        .map(|(i, c)| {
-            let size = [norm(&c.a), norm(&c.b), norm(&c.c)]
-                .into_iter()
-                .fold(0.0, f64::max);
-            let spin = (c.model.mu_s() * dot(&c.s, u)).abs() / size.max(norm(&c.s));
-            (dot(&c.a, u).abs().max(psi(c, u)).max(spin) / size, i)
-        })
+        .map(|(i, c)| (flatness(c, u), i))
         .filter(|&(x, _)| x <= width)
         .collect();
     flat.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -109,19 +98,12 @@ fn guess<const D: usize>(cols: &[ContactColumns<D>], r: f64, u: &[f64; D], width
     axis.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut on_axis = Vec::new();
     for (_, i) in axis {
-        let e: Vec<[f64; D]> = [cols[i].b, cols[i].c]
-            .into_iter()
-            .filter_map(|e| {
-                let n = norm(&e);
-                (n > 0.0 && n.is_finite()).then(|| e.map(|x| x / n))
-            })
-            .collect();
+        let e: Vec<[f64; D]> = [cols[i].b, cols[i].c].iter().filter_map(unit).collect();
         if rows.len() + e.len() < D {
             rows.extend(e);
             on_axis.push(i);
         }
     }
-    let flat: Vec<usize> = flat;
     let (pieces, ties) = ratio_model(cols, u);
     let mut a: Vec<(f64, usize)> = pieces
         .iter()

@@ -19,7 +19,7 @@
 //! `∇²N = (aaᵀ − μ_s² ssᵀ − ∇N∇Nᵀ)/N` (SFCe).
 use super::contact::ContactModel;
 use super::grasp_matrix::ContactColumns;
-use super::linalg::dot;
+use super::linalg::{dot, norm};
 
 /// `ψ_i(u) = ‖B_iᵀu‖` (zero for FPC).
 pub(crate) fn psi<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
@@ -27,6 +27,18 @@ pub(crate) fn psi<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
         return 0.0;
     }
     dot(&c.b, u).hypot(dot(&c.c, u))
+}
+
+/// How far contact `c` is from lying flat on `u⊥` (all its columns orthogonal to `u`, so that
+/// its wrench set is on the hyperplane): `max(|a·u|, ψ, μ_s|s·u|)` relative to its largest
+/// column, `max(‖a‖, ‖b‖, ‖c‖, μ_s‖s‖)`.
+pub(crate) fn flatness<const D: usize>(c: &ContactColumns<D>, u: &[f64; D]) -> f64 {
+    let mu_s = c.model.mu_s();
+    let size = [norm(&c.a), norm(&c.b), norm(&c.c), mu_s * norm(&c.s)]
+        .into_iter()
+        .fold(0.0, f64::max);
+    let spin = mu_s * dot(&c.s, u).abs();
+    dot(&c.a, u).abs().max(psi(c, u)).max(spin) / size
 }
 
 /// `ρ_i(u)`: the largest `μ` with `q_i(u; μ) ≥ 0` (module docs), `−∞` where the μ-free part

@@ -51,6 +51,13 @@ pub fn norm<const D: usize>(a: &[f64; D]) -> f64 {
     dot(a, a).sqrt()
 }
 
+/// `a/‖a‖`, or `None` when `‖a‖` is zero or not finite.
+#[inline(always)]
+pub fn unit<const D: usize>(a: &[f64; D]) -> Option<[f64; D]> {
+    let n = norm(a);
+    (n > 0.0 && n.is_finite()).then(|| a.map(|x| x / n))
+}
+
 /// Solves the `n × n` leading block of `a x = b` by Gaussian elimination with partial pivoting
 /// (`n ≤ D`). Returns `None` when a pivot falls below `rel_eps` times the largest entry.
 pub fn solve<const D: usize>(
