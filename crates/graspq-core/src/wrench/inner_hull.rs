@@ -362,9 +362,17 @@ impl<const D: usize> Hull<D> {
     }
 
     /// Beneath–beyond insertion of `p`, visible from facet `seed`, with `lower` the current
-    /// inradius bound (see [`Hull::new_plane`]). `false` (and no change) when
-    /// a new facet would be numerically degenerate or the horizon is inconsistent.
+    /// inradius bound (see [`Hull::new_plane`]). `false` (and no change) when `seed` cannot
+    /// see `p`, when a new facet would be numerically degenerate or when the horizon is
+    /// inconsistent.
     pub fn insert(&mut self, p: [f64; D], seed: u32, eps: f64, lower: f64) -> bool {
+        // the seed must see `p` by the same rule as its neighbours below: a point forced onto
+        // a facet that cannot see it makes the polytope non-convex
+        let fs = &self.facets[seed as usize];
+        // (a NaN sees nothing)
+        if dot(&fs.normal, &p).partial_cmp(&(fs.low - eps)) != Some(Ordering::Greater) {
+            return false;
+        }
         self.round = self.round.wrapping_add(1);
         if self.round == 0 {
             // the rounds carry on between hulls (see `Buffers`): after 2³² of them, start over

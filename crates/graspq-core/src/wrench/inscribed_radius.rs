@@ -127,13 +127,7 @@ pub fn inscribed_radius<const D: usize>(
         best_lower = best_lower.max(offset.min(hull.frozen_min).min(floor));
         let lower = best_lower;
         let (h, x) = set.support(&normal);
-        if h < upper {
-            upper = h;
-            best_nu = normal;
-            // Facets made from now on at or above the target offset need no refinement: the
-            // upper bound only falls, so the target only falls with it.
-            hull.freeze = upper - tol * upper.abs();
-        }
+        attained(h, normal, tol, &mut upper, &mut best_nu, &mut hull.freeze);
         if upper < 0.0 {
             return Inscribed::Separated {
                 nu: best_nu,
@@ -167,34 +161,20 @@ pub fn inscribed_radius<const D: usize>(
         // of the touching contacts' support points) holds many support points on one
         // hyperplane, and counting its facets visible would rebuild the whole face at every
         // insertion — hundreds of facets late in a search; 2.6× the time on 4-contact `W_c^1`.
-        // A sliver facet is queried in the direction of its simplex's nearest point, whose
-        // support point need not lie beyond the facet's own hyperplane; inserted there, it would
-        // be forced onto a facet that cannot see it (the seed of the insertion) and make the
-        // polytope non-convex. Then the support point in the facet's normal is taken instead,
-        // and a facet that cannot see that one either lies on the boundary of `W` to rounding:
-        // its offset is final (a floor).
-        let (plane, low) = {
-            let fa = &hull.facets[f as usize];
-            (fa.normal, fa.low)
-        };
-        let x = if dot(&plane, &x) > low + eps {
-            Some(x)
-        } else {
-            let (hn, xn) = set.support(&plane);
-            if hn < upper {
-                upper = hn;
-                best_nu = plane;
-                hull.freeze = upper - tol * upper.abs();
-            }
-            (dot(&plane, &xn) > low + eps).then_some(xn)
-        };
-        let Some(x) = x else {
-            hull.retire(f);
-            floor = floor.min(offset);
-            it += 1;
-            continue;
-        };
         let mut inserted = hull.insert(x, f, -eps, lower) || hull.insert(x, f, eps, lower);
+        // A sliver facet is queried in the direction of its simplex's nearest point, whose
+        // support point need not lie beyond the facet's own hyperplane (the insertion refuses
+        // it: forced in, the same point came back at every step); then the support point in
+        // the facet's normal.
+        let (plane, is_sliver) = {
+            let fa = &hull.facets[f as usize];
+            (fa.normal, fa.query != fa.normal)
+        };
+        if !inserted && is_sliver {
+            let (hn, xn) = set.support(&plane);
+            attained(hn, plane, tol, &mut upper, &mut best_nu, &mut hull.freeze);
+            inserted = hull.insert(xn, f, -eps, lower) || hull.insert(xn, f, eps, lower);
+        }
         // A degenerate update (many support points on one hyperplane, e.g. symmetric grasps):
         // retry with support points in slightly tilted directions — still points of W.
         let mut k = 0;
@@ -216,5 +196,23 @@ pub fn inscribed_radius<const D: usize>(
             floor = floor.min(offset);
         }
         it += 1;
+    }
+}
+
+/// A support value `h = h_W(ν)` attained at `ν`: the upper bound if it is lower. Facets made
+/// from then on at or above the target offset need no refinement (`freeze`): the upper bound
+/// only falls, so the target only falls with it.
+fn attained<const D: usize>(
+    h: f64,
+    nu: [f64; D],
+    tol: f64,
+    upper: &mut f64,
+    best_nu: &mut [f64; D],
+    freeze: &mut f64,
+) {
+    if h < *upper {
+        *upper = h;
+        *best_nu = nu;
+        *freeze = h - tol * h.abs();
     }
 }
