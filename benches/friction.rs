@@ -48,16 +48,17 @@ fn grasps(count: usize, m: usize) -> Vec<SpatialGrasp> {
     out
 }
 
+/// One `W_c^1` distance (default options) of every grasp: the baseline of each group.
+fn distances(gs: &[SpatialGrasp]) {
+    for g in gs {
+        black_box(g.distance(Crit::W1));
+    }
+}
+
 fn friction(c: &mut Criterion) {
     let gs = grasps(8, 4);
     let mut group = c.benchmark_group("friction_m4");
-    group.bench_function("distance_w1", |b| {
-        b.iter(|| {
-            for g in &gs {
-                black_box(g.distance(Crit::W1));
-            }
-        })
-    });
+    group.bench_function("distance_w1", |b| b.iter(|| distances(&gs)));
     group.bench_function("min_friction", |b| {
         b.iter(|| {
             for g in &gs {
@@ -76,13 +77,7 @@ fn friction(c: &mut Criterion) {
     let gs = grasps(count, 4);
     let mut group = c.benchmark_group("robust_m4");
     group.sample_size(10);
-    group.bench_function("distance_w1", |b| {
-        b.iter(|| {
-            for g in &gs {
-                black_box(g.distance(Crit::W1));
-            }
-        })
-    });
+    group.bench_function("distance_w1", |b| b.iter(|| distances(&gs)));
     // the same pattern as the robust loop (100 distances of one grasp in a row, then the
     // next grasp): the nominal distance with the caches as warm as the samples find them
     group.bench_function("distance_w1_100_times_each", |b| {

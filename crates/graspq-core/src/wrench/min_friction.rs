@@ -422,18 +422,13 @@ pub(crate) fn min_friction_of<const D: usize>(cols: &[ContactColumns<D>]) -> Min
     };
     // μ = 0: a separating direction starts the iteration; otherwise the grasp is force
     // closure without friction (μ* = 0) or on the boundary there.
+    iterations += 1;
     let (mut lower, mut u) = match separate(cols, 0.0, &vec![1.0; cols.len()]) {
-        (Some(u), _) => {
-            iterations += 1;
-            (ratio(cols, &u).max(0.0), u)
-        }
-        (None, _) => {
-            iterations += 1;
-            match closure(&with_mu(cols, 0.0), &SIGN) {
-                (Some(true), _) => return done(0.0, 0.0, iterations),
-                (_, u) => (ratio(cols, &u).max(0.0), u),
-            }
-        }
+        (Some(u), _) => (ratio(cols, &u).max(0.0), u),
+        (None, _) => match closure(&with_mu(cols, 0.0), &SIGN) {
+            (Some(true), _) => return done(0.0, 0.0, iterations),
+            (_, u) => (ratio(cols, &u).max(0.0), u),
+        },
     };
     // the twists about the lines through two point contacts (no iteration reaches them)
     if let Some((r, v)) = pair_witness(cols)
