@@ -1,5 +1,6 @@
 //! Tests of the inner polytope's hull: consistency after insertions of points that lie on the
-//! plane of existing facets (the coplanarity rule of the EPA loop counts such facets hidden).
+//! plane of existing facets (the coplanarity rule of the EPA loop counts such facets hidden),
+//! and the refusal of a seed facet that cannot see the point.
 use super::*;
 
 /// The live facets, checked for convexity (every point beneath every facet), a symmetric
@@ -139,4 +140,31 @@ fn a_point_on_the_plane_of_a_neighbouring_facet_keeps_that_facet() {
     check(&h);
     // the bottom facet survived (coplanar counts as hidden), with a coplanar new neighbour
     assert!(h.facets[f_bottom].alive);
+}
+
+#[test]
+fn a_seed_facet_that_cannot_see_the_point_is_refused() {
+    // forced onto a facet that cannot see it, a point would make the polytope non-convex (the
+    // sliver fault of the inscribed-radius search): `insert` refuses it and changes nothing
+    let pts = vec![
+        [1.0, -1.0, -1.0],
+        [1.0, 1.0, -1.0],
+        [1.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0],
+    ];
+    let mut h = Hull::simplex(pts).expect("a tetrahedron");
+    let f_x = (0..h.facets.len())
+        .find(|&i| !h.facets[i].v.contains(&3))
+        .expect("the face x = 1") as u32;
+    // inside, on the far side from the face x = 1, and a NaN: none is beyond that face
+    for p in [[0.2, 0.0, 0.0], [-3.0, 0.0, 0.0], [f64::NAN, 0.0, 0.0]] {
+        for eps in [-1e-12, 1e-12] {
+            assert!(!h.insert(p, f_x, eps, 0.0), "{p:?} inserted at eps {eps}");
+        }
+    }
+    assert_eq!(check(&h), 4);
+    assert_eq!(h.pts.len(), 4);
+    // the same facet takes a point beyond it
+    assert!(h.insert([2.0, 0.0, 0.0], f_x, -1e-12, 0.0));
+    check(&h);
 }
