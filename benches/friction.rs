@@ -9,9 +9,9 @@
 //!   by one (what the robust quality adds to them). Target: 100 samples `≤ 100` distances.
 //!   Per grasp the ratio is skewed (a grasp that is cheap to certify has dearer neighbours, and
 //!   the reverse: from 0.6 to 2.5 for the middle 80 % of grasps), so a handful of grasps does
-//!   not measure it: 8 grasps gave 140 distances, 32 and 200 gave 95 (`ROBUST_GRASPS=200`).
-//!   `distance_w1_100_times_each` repeats each nominal distance as the robust loop repeats its
-//!   samples, with the caches as warm (against it, 114).
+//!   not measure it (`ROBUST_GRASPS=N` for more grasps). `distance_w1_100_times_each` repeats
+//!   each nominal distance as the robust loop repeats its samples, with the caches as warm.
+//!   The figures are in `docs/robust.md` ("Cost and limits") and `docs/benchmarks.md`.
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspq::control::Control;
 use graspq::wrench::Criterion as Crit;
