@@ -96,18 +96,30 @@ fn coplanar_points_become_vertices_of_a_valid_triangulation() {
     }
 }
 
+/// The tetrahedron with the face `x = 1` (vertices 0–2) and the apex `(−1, 0, 0)` (vertex 3).
+fn tetrahedron() -> Hull<3> {
+    Hull::simplex(vec![
+        [1.0, -1.0, -1.0],
+        [1.0, 1.0, -1.0],
+        [1.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0],
+    ])
+    .expect("a tetrahedron")
+}
+
+/// The facet of [`tetrahedron`] on the plane `x = 1` (the one without the apex).
+fn face_x(h: &Hull<3>) -> usize {
+    (0..h.facets.len())
+        .find(|&i| !h.facets[i].v.contains(&3))
+        .expect("the face x = 1")
+}
+
 #[test]
 fn a_point_on_the_plane_of_a_neighbouring_facet_keeps_that_facet() {
     // a new point beyond one facet (the face x = 1) and exactly on the plane of a neighbouring
     // one (the bottom facet): counted hidden first, the bottom facet stays and the new point
     // gets a coplanar neighbour of it
-    let pts = vec![
-        [1.0, -1.0, -1.0],
-        [1.0, 1.0, -1.0],
-        [1.0, 0.0, 1.0],
-        [-1.0, 0.0, 0.0],
-    ];
-    let mut h = Hull::simplex(pts).expect("a tetrahedron");
+    let mut h = tetrahedron();
     let before = check(&h);
     assert_eq!(before, 4);
     // the bottom facet: through (1, −1, −1), (1, 1, −1), (−1, 0, 0)
@@ -132,9 +144,7 @@ fn a_point_on_the_plane_of_a_neighbouring_facet_keeps_that_facet() {
         base[2] + 0.5 * dir[2],
     ];
     assert!((dot(&n, &p) - beta).abs() < 1e-12, "p on the bottom plane");
-    let f_x = (0..h.facets.len())
-        .find(|&i| !h.facets[i].v.contains(&3))
-        .expect("the face x = 1");
+    let f_x = face_x(&h);
     assert!(dot(&h.facets[f_x].normal, &p) > h.facets[f_x].beta + 1e-3);
     assert!(h.insert(p, f_x as u32, -1e-12, 0.0));
     check(&h);
@@ -146,16 +156,8 @@ fn a_point_on_the_plane_of_a_neighbouring_facet_keeps_that_facet() {
 fn a_seed_facet_that_cannot_see_the_point_is_refused() {
     // forced onto a facet that cannot see it, a point would make the polytope non-convex (the
     // sliver fault of the inscribed-radius search): `insert` refuses it and changes nothing
-    let pts = vec![
-        [1.0, -1.0, -1.0],
-        [1.0, 1.0, -1.0],
-        [1.0, 0.0, 1.0],
-        [-1.0, 0.0, 0.0],
-    ];
-    let mut h = Hull::simplex(pts).expect("a tetrahedron");
-    let f_x = (0..h.facets.len())
-        .find(|&i| !h.facets[i].v.contains(&3))
-        .expect("the face x = 1") as u32;
+    let mut h = tetrahedron();
+    let f_x = face_x(&h) as u32;
     // inside, on the far side from the face x = 1, and a NaN: none is beyond that face
     for p in [[0.2, 0.0, 0.0], [-3.0, 0.0, 0.0], [f64::NAN, 0.0, 0.0]] {
         for eps in [-1e-12, 1e-12] {
