@@ -15,15 +15,19 @@ use nalgebra::{Point3, Vector3};
 use std::hint::black_box;
 use std::io::Write;
 
-fn big_mesh_files() -> (std::path::PathBuf, std::path::PathBuf) {
+/// A 100k-face sphere written as binary STL and as OBJ into a fresh temporary folder, which is
+/// removed with both files when the returned `TempDir` is dropped.
+fn big_mesh_files() -> (tempfile::TempDir, std::path::PathBuf, std::path::PathBuf) {
     let m = Sphere::new(Point3::origin(), 50.0)
         .unwrap()
         .to_mesh(158)
         .unwrap();
     assert!(m.faces().len() > 99_000, "{}", m.faces().len());
-    let dir = std::env::temp_dir().join(format!("graspq-bench-mesh-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let stl = dir.join("sphere100k.stl");
+    let dir = tempfile::Builder::new()
+        .prefix("graspq-bench-mesh-")
+        .tempdir()
+        .unwrap();
+    let stl = dir.path().join("sphere100k.stl");
     let mut b = vec![0u8; 80];
     b.extend((m.faces().len() as u32).to_le_bytes());
     for (f, n) in m.faces().iter().zip(m.face_normals()) {
@@ -43,7 +47,7 @@ fn big_mesh_files() -> (std::path::PathBuf, std::path::PathBuf) {
         b.extend([0u8, 0]);
     }
     std::fs::write(&stl, b).unwrap();
-    let obj = dir.join("sphere100k.obj");
+    let obj = dir.path().join("sphere100k.obj");
     let mut w = std::io::BufWriter::new(std::fs::File::create(&obj).unwrap());
     for v in m.vertices() {
         writeln!(w, "v {} {} {}", v.x as f32, v.y as f32, v.z as f32).unwrap();
@@ -51,13 +55,13 @@ fn big_mesh_files() -> (std::path::PathBuf, std::path::PathBuf) {
     for f in m.faces() {
         writeln!(w, "f {} {} {}", f[0] + 1, f[1] + 1, f[2] + 1).unwrap();
     }
-    (stl, obj)
+    (dir, stl, obj)
 }
 
 use graspq::grasp_search::zq_hammer as hammer;
 
 fn benches(c: &mut Criterion) {
-    let (stl, obj) = big_mesh_files();
+    let (_dir, stl, obj) = big_mesh_files();
     let mut g = c.benchmark_group("mesh_load_100k");
     g.sample_size(10);
     g.bench_function("binary_stl", |b| {

@@ -301,16 +301,20 @@ fn analytic_box_contacts_lie_on_the_box_mesh_with_the_same_normals() {
     }
 }
 
-fn write_tmp(name: &str, bytes: &[u8]) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("graspq-mesh-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
+/// Writes `bytes` to `dir/name` and returns that path.
+fn write_tmp(dir: &tempfile::TempDir, name: &str, bytes: &[u8]) -> std::path::PathBuf {
+    let p = dir.path().join(name);
     std::fs::write(&p, bytes).unwrap();
     p
 }
 
 #[test]
 fn loads_obj_ascii_stl_and_binary_stl() {
+    // removed, with the files, when the test ends
+    let dir = tempfile::Builder::new()
+        .prefix("graspq-mesh-test-")
+        .tempdir()
+        .unwrap();
     let m = unit_box().to_mesh(1).unwrap();
     let mut obj = String::from("# box\no box\n");
     for v in m.vertices() {
@@ -321,7 +325,7 @@ fn loads_obj_ascii_stl_and_binary_stl() {
     }
     // A quad face is triangulated by the loader: a tetrahedron with one quad is not closed, so
     // use the triangle file here and a quad file below.
-    let a = Mesh::load(write_tmp("box.obj", obj.as_bytes())).unwrap();
+    let a = Mesh::load(write_tmp(&dir, "box.obj", obj.as_bytes())).unwrap();
     assert!((a.volume() - m.volume()).abs() < 1e-6);
 
     let mut stl = String::from("solid box\n");
@@ -347,17 +351,17 @@ fn loads_obj_ascii_stl_and_binary_stl() {
         bin.extend([0u8, 0u8]);
     }
     stl += "endsolid box\n";
-    let s = Mesh::load(write_tmp("box.stl", stl.as_bytes())).unwrap();
+    let s = Mesh::load(write_tmp(&dir, "box.stl", stl.as_bytes())).unwrap();
     assert!((s.volume() - m.volume()).abs() < 1e-6);
     assert_eq!(s.vertices().len(), 8, "STL vertices are merged");
-    let sb = Mesh::load(write_tmp("box_bin.stl", &bin)).unwrap();
+    let sb = Mesh::load(write_tmp(&dir, "box_bin.stl", &bin)).unwrap();
     assert!((sb.volume() - m.volume()).abs() < 1e-6);
     assert!((sb.center_of_mass() - m.center_of_mass()).norm() < 1e-6);
 
     // Quads in OBJ are fan-triangulated.
     let quad_cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n\
         f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-    let q = Mesh::load(write_tmp("cube.obj", quad_cube.as_bytes())).unwrap();
+    let q = Mesh::load(write_tmp(&dir, "cube.obj", quad_cube.as_bytes())).unwrap();
     assert_eq!(q.faces().len(), 12);
     assert!((q.volume() - 1.0).abs() < 1e-12);
 

@@ -8,7 +8,7 @@
 //! A line that is neither fails the test, and so does a [`SKIPPED`] or [`EXPECTED`] entry no
 //! page has any more: the list cannot drift from the pages.
 mod common;
-use common::{graspq, scratch};
+use common::{Scratch, graspq, scratch};
 use std::path::{Path, PathBuf};
 
 /// Command lines the docs show that are not run here, and why.
@@ -143,12 +143,9 @@ fn shown_numbers(text: &str) -> Vec<String> {
 }
 
 /// A scratch folder whose `examples/` is the repository's.
-fn workdir(what: &str) -> PathBuf {
+fn workdir(what: &str) -> Scratch {
     let dir = scratch(what);
-    let link = dir.join("examples");
-    if !link.exists() {
-        std::os::unix::fs::symlink(root().join("examples"), &link).unwrap();
-    }
+    std::os::unix::fs::symlink(root().join("examples"), dir.join("examples")).unwrap();
     dir
 }
 

@@ -1,15 +1,11 @@
 //! `graspq fixture` and the LBR fixture part of `graspq demo`, end to end.
 mod common;
 use common::{example, fails, graspq, json, ok, scratch};
-use std::path::PathBuf;
-
-fn tmp(name: &str) -> PathBuf {
-    scratch("fixture").join(name)
-}
 
 #[test]
 fn example4_json_and_svg() {
-    let svg = tmp("quad.svg");
+    let dir = scratch("fixture");
+    let svg = dir.join("quad.svg");
     let v = json(
         graspq()
             .args(["fixture"])
@@ -69,7 +65,8 @@ fn non_convex_example_with_disc_fingers() {
 
 #[test]
 fn bad_input_exits_2_with_the_core_message() {
-    let bad = tmp("bowtie.json");
+    let dir = scratch("fixture");
+    let bad = dir.join("bowtie.json");
     std::fs::write(&bad, r#"{"vertices": [[0,0],[2,2],[2,0],[0,2]]}"#).unwrap();
     let err = fails(graspq().args(["fixture"]).arg(&bad));
     assert!(err.contains("not simple"), "{err}");
@@ -87,7 +84,8 @@ fn bad_input_exits_2_with_the_core_message() {
 
 #[test]
 fn no_admissible_combination_is_reported_not_an_error() {
-    let sq = tmp("square.json");
+    let dir = scratch("fixture");
+    let sq = dir.join("square.json");
     std::fs::write(&sq, r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]]}"#).unwrap();
     let v = json(graspq().args(["fixture", "--json"]).arg(&sq));
     assert_eq!(v["status"], "no admissible combination");
@@ -96,7 +94,7 @@ fn no_admissible_combination_is_reported_not_an_error() {
 
 #[test]
 fn demo_prints_lbr_examples_and_writes_pictures() {
-    let dir = tmp("demo");
+    let dir = scratch("fixture-demo");
     // Only the section that prints the `Ex. …` rows: the whole demo (the hammer search) is slow
     // in a debug build.
     let text = ok(graspq()

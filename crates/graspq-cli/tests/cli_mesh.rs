@@ -48,7 +48,8 @@ fn sample_prints_seeded_contacts_with_inward_normals() {
 
 #[test]
 fn score_reads_contacts_json_and_prints_both_measures() {
-    let c = scratch("mesh").join("contacts.json");
+    let dir = scratch("mesh");
+    let c = dir.join("contacts.json");
     // ZQ Example 1 style: two antipodal couples on the 80×30×30 cuboid.
     std::fs::write(
         &c,
@@ -208,7 +209,8 @@ fn search_is_the_cores_multi_start_search() {
 #[test]
 fn score_reads_the_one_contact_schema() {
     let f = object("cuboid.obj");
-    let c = scratch("mesh-schema").join("contacts.json");
+    let dir = scratch("mesh-schema");
+    let c = dir.join("contacts.json");
     // Top-level defaults and per-contact fields, under either name.
     let four = r#"[
         {"point": [30, 15, 0], "normal": [0, -1, 0]}, {"p": [30, -15, 0], "n": [0, 1, 0]},

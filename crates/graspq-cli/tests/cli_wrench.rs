@@ -45,7 +45,8 @@ fn eval_table_and_planar() {
 
 #[test]
 fn eval_rejects_bad_input_with_status_2() {
-    let f = scratch("wrench").join("bad.json");
+    let dir = scratch("wrench");
+    let f = dir.join("bad.json");
     std::fs::write(
         &f,
         r#"{"contacts": [{"p": [0,0,0], "n": [0,0,2], "mu": 0.5}]}"#,
@@ -316,7 +317,8 @@ fn bench_symmetric_times_every_grasp_of_the_set() {
 
 #[test]
 fn eval_reads_the_one_contact_schema() {
-    let f = scratch("wrench-schema").join("grasp.json");
+    let dir = scratch("wrench-schema");
+    let f = dir.join("grasp.json");
     // `p`/`n` are read as `point`/`normal`; top-level `model` and `mu` are the contacts'
     // defaults: the same grasp as examples/grasp_cuboid.json.
     std::fs::write(
@@ -507,7 +509,8 @@ fn eval_task_ellipsoid_and_polytope() {
 fn eval_min_friction_and_robust_quality() {
     // a planar pinch whose normals are tilted by θ from the line joining the fingers: μ* = tan θ
     let th: f64 = 0.3;
-    let f = scratch("friction").join("tilted.json");
+    let dir = scratch("friction");
+    let f = dir.join("tilted.json");
     std::fs::write(
         &f,
         format!(

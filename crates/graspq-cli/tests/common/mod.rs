@@ -1,6 +1,8 @@
 //! Helpers shared by the end-to-end tests of the `graspq` binary (each test file uses a part).
 #![allow(dead_code)]
-use std::path::PathBuf;
+use std::ffi::OsStr;
+use std::ops::Deref;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The `graspq` binary under test.
@@ -15,11 +17,38 @@ pub fn example(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// The folder `graspq-cli-{what}-{pid}` in the temporary directory, created if missing.
-pub fn scratch(what: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("graspq-cli-{what}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh folder `graspq-cli-{what}-XXXXXX` in the temporary directory, removed with all it
+/// holds when the value is dropped (also when the test fails). Keep it in a binding for as long
+/// as its files are used: `scratch("x").join("f")` alone would remove the folder at once.
+pub struct Scratch(tempfile::TempDir);
+
+impl Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<OsStr> for Scratch {
+    fn as_ref(&self) -> &OsStr {
+        self.0.path().as_os_str()
+    }
+}
+
+/// A new [`Scratch`] folder for the test part `what`.
+pub fn scratch(what: &str) -> Scratch {
+    Scratch(
+        tempfile::Builder::new()
+            .prefix(&format!("graspq-cli-{what}-"))
+            .tempdir()
+            .expect("a scratch folder in the temporary directory"),
+    )
 }
 
 /// Runs `cmd`, asserts it succeeded (the message is its stderr) and returns its stdout.
