@@ -5,8 +5,6 @@ Every input error is a ValueError subclass of `GraspqError`; files that cannot b
 kind of the core to its class; `TRIGGERS` below raises each of them through the public API.
 """
 
-import _thread
-import threading
 from pathlib import Path
 from typing import Callable
 
@@ -14,23 +12,15 @@ import numpy as np
 import pytest
 
 import graspq as gq
+from helpers import delivered_after, regular
 
 NAN = float("nan")
 
 
-def regular(n: int) -> np.ndarray:
-    a = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
-    return np.stack([np.cos(a), np.sin(a)], axis=1)
-
-
 def interrupt_a_long_fixture() -> None:
     # Ctrl-C (simulated SIGINT) while a 200-gon's 1.3 million edge triplets are searched.
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    try:
+    with delivered_after(0.3):
         gq.optimal_fixture(regular(200))
-    finally:
-        timer.cancel()
 
 
 def bad_obj(tmp: Path) -> None:

@@ -5,22 +5,17 @@ import _thread
 import errno
 import os
 import signal
-import threading
 import time
 
 import numpy as np
 import pytest
 
 import graspq as gq
+from helpers import delivered_after, regular
 
 
 def cube() -> gq.Mesh:
     return gq.Box([0.0, 0.0, 0.0], [1.0, 1.0, 1.0]).to_mesh(2)
-
-
-def regular(n: int) -> np.ndarray:
-    a = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
-    return np.stack([np.cos(a), np.sin(a)], axis=1)
 
 
 def pairs(b: int) -> tuple[np.ndarray, np.ndarray]:
@@ -163,14 +158,9 @@ def test_batch_errors_name_the_entry_as_passed() -> None:
 
 def interrupted_within(deliver, call, delay: float = 0.3, deadline: float = 2.0) -> None:
     """`call()` raises KeyboardInterrupt within `deadline` s of `deliver` firing at `delay` s."""
-    timer = threading.Timer(delay, deliver)
     start = time.monotonic()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            call()
-    finally:
-        timer.cancel()
+    with pytest.raises(KeyboardInterrupt), delivered_after(delay, deliver):
+        call()
     assert time.monotonic() - start < delay + deadline
 
 
