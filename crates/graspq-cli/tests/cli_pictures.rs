@@ -101,7 +101,6 @@ fn demo_zq_example1_draws_fig4_from_the_grid_it_writes() {
     }
     // the exact minima the table prints (ZQ: both at s1 = s2 = 40 mm)
     assert!(text.contains("min -2.8854 at (40, 40)") && text.contains("min -11.4535 at (40, 40)"));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -200,7 +199,6 @@ fn demo_zq_hammer_draws_the_grasp_found_in_views_and_as_ply() {
             );
         }
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -249,5 +247,4 @@ fn mesh_search_draws_the_grasp_it_prints() {
         .filter(|l| l.starts_with("comment contact "))
         .count();
     assert_eq!(markers, 3);
-    std::fs::remove_dir_all(&dir).ok();
 }

@@ -85,7 +85,6 @@ fn bad_input_exits_with_a_message() {
         "{err}"
     );
     fails(graspq().arg("stiffness").arg(dir.join("missing.json")));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -129,5 +128,4 @@ fn demo_prints_example1_and_writes_the_q_lambda_svg() {
     );
     // Q rises from λ = 0 to λ = 1 (SVG y grows downwards).
     assert!(pts[200].1 < pts[0].1);
-    std::fs::remove_dir_all(&dir).ok();
 }

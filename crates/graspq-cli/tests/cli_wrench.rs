@@ -163,7 +163,6 @@ fn demo_zq_example1_reproduces_the_argmins_and_writes_the_grid() {
     );
     let csv = std::fs::read_to_string(dir.join("zq_example1_grid.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 21 * 21);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// The `(criterion, cone) -> (d, bound, certified)` rows of `graspq eval --json`.

@@ -29,12 +29,6 @@ impl Deref for Scratch {
     }
 }
 
-impl AsRef<Path> for Scratch {
-    fn as_ref(&self) -> &Path {
-        self.0.path()
-    }
-}
-
 impl AsRef<OsStr> for Scratch {
     fn as_ref(&self) -> &OsStr {
         self.0.path().as_os_str()
