@@ -1,7 +1,8 @@
-"""Helpers shared by the Python tests (fixtures are in conftest.py)."""
+"""Helpers shared by the Python tests."""
 
 import _thread
 import contextlib
+import signal
 import threading
 from collections.abc import Callable, Iterator
 
@@ -19,10 +20,20 @@ def delivered_after(
     delay: float, deliver: Callable[[], object] = _thread.interrupt_main
 ) -> Iterator[None]:
     """Runs `deliver` (by default a simulated Ctrl-C) on a timer thread `delay` s into the block,
-    unless the block has ended first."""
+    unless the block has ended first; Ctrl-C raises `KeyboardInterrupt` in the block whatever
+    SIGINT disposition the test run inherited.
+
+    A background job of a non-interactive shell (`cmd &` in a script, as some CI runners start
+    their steps) begins with SIGINT ignored. Python then installs no handler, so
+    `_thread.interrupt_main()` does nothing and a real SIGINT is dropped: an interrupt test
+    would wait out minutes of work and fail. So Python's default handler is installed for the
+    block, and the inherited disposition restored afterwards.
+    """
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(delay, deliver)
     timer.start()
     try:
         yield
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)

@@ -98,7 +98,7 @@ def test_every_kind_has_a_class_and_a_trigger() -> None:
 
 
 @pytest.mark.parametrize("kind", sorted(TRIGGERS))
-def test_every_class_is_raised(kind: str, tmp_path: Path, sigint_raises: None) -> None:
+def test_every_class_is_raised(kind: str, tmp_path: Path) -> None:
     call, message = TRIGGERS[kind]
     with pytest.raises(gq.ERROR_CLASSES[kind]) as e:
         call(tmp_path)

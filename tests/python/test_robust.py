@@ -164,7 +164,7 @@ def interrupted_within(deliver, call, delay: float = 0.3, deadline: float = 2.0)
     assert time.monotonic() - start < delay + deadline
 
 
-def test_ctrl_c_interrupts_a_long_fixture(sigint_raises: None) -> None:
+def test_ctrl_c_interrupts_a_long_fixture() -> None:
     # A 200-gon has 1.3 million edge triplets: minutes of work, stopped within a second.
     interrupted_within(_thread.interrupt_main, lambda: gq.optimal_fixture(regular(200)))
     # A real SIGINT too, and the module works normally afterwards.
@@ -174,7 +174,7 @@ def test_ctrl_c_interrupts_a_long_fixture(sigint_raises: None) -> None:
     assert gq.optimal_fixture(regular(6)).found
 
 
-def test_ctrl_c_interrupts_a_long_batch(sigint_raises: None) -> None:
+def test_ctrl_c_interrupts_a_long_batch() -> None:
     rng = np.random.default_rng(1)
     p = rng.normal(size=(200_000, 6, 3))
     n = -p / np.linalg.norm(p, axis=2, keepdims=True)
