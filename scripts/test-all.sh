@@ -7,11 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
 # A fresh clone builds once: no incremental cache (1.7 GB it would never reuse), and debug info
-# of line tables only for the tests (panics and backtraces keep their file:line). On a 2-core
-# machine this took a clean clone's run from 8.4 GB of disk and 16.5 min to 3.9 GB and 14.5 min.
+# of line tables only (panics and backtraces keep their file:line; the test profile inherits it
+# from dev). On a 2-core machine this took a clean clone's run from 8.4 GB of disk and 16.5 min
+# to 3.9 GB and 14.5 min.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
-export CARGO_PROFILE_TEST_DEBUG="${CARGO_PROFILE_TEST_DEBUG:-line-tables-only}"
 # Property tests draw from a fixed seed so that a run is reproducible (override to explore:
 # PROPTEST_RNG_SEED=$RANDOM bash scripts/test-all.sh); failures found that way are kept in
 # tests/*.proptest-regressions and re-run first.
