@@ -86,14 +86,14 @@ pub fn objective_sensitivity(
 ) -> Result<(f64, Vec<FrameSensitivity>)> {
     let m = frames.len();
     let points: Vec<Vector3<f64>> = frames.iter().map(|f| f.r.coords).collect();
-    let (origin, kappa, l) = frame_scales(&points, *frame)?;
+    let scales = frame_scales(&points, *frame)?;
+    let (arms, kappa, l) = (&scales.arms, scales.force_scale, scales.torque_divisor);
     let uf = Vector3::new(u[0], u[1], u[2]);
     let ut = Vector3::new(u[3], u[4], u[5]);
     // Per contact: q_i, f*, and the force direction F_i = f1 n + f2 o + f3 t.
     let mut q = Vec::with_capacity(m);
     let mut forces = Vec::with_capacity(m);
-    for (f, model) in frames.iter().zip(models) {
-        let p = f.r.coords - origin;
+    for ((f, model), p) in frames.iter().zip(models).zip(arms) {
         let d = |v: &Vector3<f64>| kappa * uf.dot(v) + ut.dot(&p.cross(v)) / l;
         let di = [d(&f.n), d(&f.o), d(&f.t), ut.dot(&f.n)];
         let (qi, fs) = forces_of(*model, di);
@@ -104,9 +104,9 @@ pub fn objective_sensitivity(
     let g: Vec<SVector<f64, 6>> = frames
         .iter()
         .zip(&forces)
-        .map(|(f, fs)| {
+        .zip(arms)
+        .map(|((f, fs), p)| {
             let force = f.n * fs[0] + f.o * fs[1] + f.t * fs[2];
-            let p = f.r.coords - origin;
             let tq = p.cross(&force) / l + f.n * fs[3];
             let fo = force * kappa;
             SVector::<f64, 6>::from([fo.x, fo.y, fo.z, tq.x, tq.y, tq.z])
@@ -125,7 +125,7 @@ pub fn objective_sensitivity(
         let f = &frames[i];
         let [f1, f2, f3, f4] = forces[i];
         let force = f.n * f1 + f.o * f2 + f.t * f3;
-        let p = f.r.coords - origin;
+        let p = arms[i];
         let w = (uf * kappa + ut.cross(&p) / l) * wi;
         sens[i].n += w * f1 + ut * (f4 * wi);
         sens[i].o += w * f2;
@@ -136,10 +136,9 @@ pub fn objective_sensitivity(
     }
     if let TorqueFrame::Invariant = frame {
         let mf = m as f64;
-        let e: Vec<Vector3<f64>> = frames
+        let e: Vec<Vector3<f64>> = arms
             .iter()
-            .map(|f| {
-                let v = f.r.coords - origin;
+            .map(|v| {
                 let n = v.norm();
                 if n > 0.0 { v / n } else { Vector3::zeros() }
             })

@@ -183,19 +183,34 @@ fn vec_norm<const N: usize>(v: &SVector<f64, N>) -> f64 {
     safe_norm(&a)
 }
 
-/// The torque origin, the force scale and the torque divisor of `frame` for contacts at
-/// `points`: invariant form `(r0, R, 1)` (ZQ eqs. 31, 32) or classic form `(o, 1, L)` (eqs. 5–7).
-/// Shared by the spatial and planar grasps. Errors: `R = 0` (all points coincide) in the
-/// invariant form, a bad `o`/`L` in the classic form.
+/// The torque frame of contacts at `points`, resolved: the origin, every contact's moment arm
+/// `r_i − origin`, the force scale and the torque divisor. Invariant form: origin `r0`, scale
+/// `R`, divisor 1 (ZQ eqs. 31, 32); classic form: `o`, 1, `L` (eqs. 5–7).
+pub(crate) struct FrameScales<const N: usize> {
+    /// `r0` (eq. 31) or `o`; rounded to the coordinates' precision (see [`frame_scales`]).
+    pub origin: SVector<f64, N>,
+    /// `r_i − origin` for every contact, computed without the rounded origin in the invariant
+    /// form (see [`frame_scales`]).
+    pub arms: Vec<SVector<f64, N>>,
+    /// `R` (eq. 32), or 1.
+    pub force_scale: f64,
+    /// 1, or `L`.
+    pub torque_divisor: f64,
+}
+
+/// The torque frame of `frame` for contacts at `points` ([`FrameScales`]). Shared by the
+/// spatial and planar grasps and the frame sensitivities. Errors: `R = 0` (all points
+/// coincide) in the invariant form, a bad `o`/`L` in the classic form.
 ///
-/// The centroid is taken as `r_1 + mean(r_i − r_1)`, so its rounding error is that of the
-/// differences, not of the absolute positions: a grasp a long way from the origin (a
-/// translation by 1e16 of a small object) keeps its geometry as far as its coordinates do, and
-/// `R = 0` only when every point is the same number.
+/// The arms are taken as `(r_i − r_1) − mean_j(r_j − r_1)`, never as `r_i − r0` with the
+/// centroid `r0` rounded to the coordinates: their rounding error is that of the differences,
+/// not of the absolute positions. A grasp a long way from the origin keeps its geometry as far
+/// as its coordinates do (at an offset of 2^53 the rounded centroid alone moved every arm by
+/// half a unit), and `R = 0` only when every point is the same number.
 pub(crate) fn frame_scales<const N: usize>(
     points: &[SVector<f64, N>],
     frame: TorqueFrame<SVector<f64, N>>,
-) -> Result<(SVector<f64, N>, f64, f64)> {
+) -> Result<FrameScales<N>> {
     match frame {
         TorqueFrame::Invariant => {
             let m = points.len() as f64;
@@ -204,7 +219,8 @@ pub(crate) fn frame_scales<const N: usize>(
                 .iter()
                 .fold(SVector::zeros(), |s, p| s + (p - p1) / m);
             let r0 = p1 + mean_diff; // eq. 31
-            let r = points.iter().map(|p| vec_norm(&(p - r0))).sum::<f64>() / m; // eq. 32
+            let arms: Vec<SVector<f64, N>> = points.iter().map(|p| (p - p1) - mean_diff).collect();
+            let r = arms.iter().map(vec_norm).sum::<f64>() / m; // eq. 32
             if points.iter().all(|p| *p == p1) || r == 0.0 {
                 return Err(GraspqError::Degenerate {
                     item: "contacts".into(),
@@ -223,11 +239,21 @@ pub(crate) fn frame_scales<const N: usize>(
                     value: r,
                 });
             }
-            Ok((r0, r, 1.0))
+            Ok(FrameScales {
+                origin: r0,
+                arms,
+                force_scale: r,
+                torque_divisor: 1.0,
+            })
         }
         TorqueFrame::Classic { origin, length } => {
             check_classic(length, origin.as_slice())?;
-            Ok((origin, 1.0, length))
+            Ok(FrameScales {
+                origin,
+                arms: points.iter().map(|p| p - origin).collect(),
+                force_scale: 1.0,
+                torque_divisor: length,
+            })
         }
     }
 }
@@ -296,11 +322,16 @@ impl SpatialGrasp {
             });
         }
         let points: Vec<Vector3<f64>> = contacts.iter().map(|c| c.point).collect();
-        let (origin, force_scale, torque_divisor) = frame_scales(&points, frame)?;
+        let FrameScales {
+            origin,
+            arms,
+            force_scale,
+            torque_divisor,
+        } = frame_scales(&points, frame)?;
         let columns = contacts
             .iter()
-            .map(|c| {
-                let arm = c.point - origin;
+            .zip(&arms)
+            .map(|(c, arm)| {
                 let col = |f: Vector3<f64>| {
                     let t = arm.cross(&f) / torque_divisor;
                     let f = f * force_scale;
@@ -406,11 +437,16 @@ impl PlanarGrasp {
             });
         }
         let points: Vec<Vector2<f64>> = contacts.iter().map(|c| c.point).collect();
-        let (origin, force_scale, torque_divisor) = frame_scales(&points, frame)?;
+        let FrameScales {
+            origin,
+            arms,
+            force_scale,
+            torque_divisor,
+        } = frame_scales(&points, frame)?;
         let columns = contacts
             .iter()
-            .map(|c| {
-                let arm = c.point - origin;
+            .zip(&arms)
+            .map(|(c, arm)| {
                 let col = |f: Vector2<f64>| {
                     let t = (arm.x * f.y - arm.y * f.x) / torque_divisor;
                     [f.x * force_scale, f.y * force_scale, t]
