@@ -21,14 +21,16 @@
 //! lower bound of the true maximum; `bound` is a certified upper bound.
 use super::active_set::active_set_newton;
 use super::aggregate::{Criterion, WrenchSet};
-use super::coaxial::{SLICE4, SLICE5, axis_frame, coaxial_axis, lift, sliced, two_ended};
+use super::coaxial_distance::coaxial_distance;
 use super::contact::ContactModel;
+use super::criteria_agree::{agree_with_w1, needs_w1};
 use super::grasp_matrix::ContactColumns;
 use super::inscribed_radius::{Inscribed, inscribed_radius};
 use super::linalg::{axpy, norm, scale};
 use super::nearest_point::{Nearest, nearest_point};
 use super::polish::polish;
 use super::ray_exit::ray_exit_normal;
+use super::spin_cap::{spin_capped, uncapped};
 use super::support::Cone;
 use crate::error::{GraspqError, Result};
 use nalgebra::SVector;
@@ -57,8 +59,9 @@ pub struct DistanceOptions {
 }
 
 /// The default certificate width: the true value lies in `[d, bound]` with
-/// `bound − d ≤ 1e−4·|d|`. Exact-cone values are Newton-polished whatever the width, so `d`
-/// itself is nearly always the audit value (`docs/wrench.md` reports how often it differs).
+/// `bound − d ≤ 1e−4·|d|`. Exact-cone values are Newton-polished whatever the width, so `d` is
+/// the optimum of the region the search certified: often the audit value, but only the
+/// interval is promised (`docs/wrench.md` reports how often and by how much it differs).
 pub const DEFAULT_TOL: f64 = 1e-4;
 
 /// The audit certificate width, [`DistanceOptions::audit`]: the tests that reproduce the
@@ -276,10 +279,31 @@ fn distance_of_columns<const D: usize>(
     opts: &DistanceOptions,
     coaxial: bool,
 ) -> Distance<D> {
-    // one buffer: folded, measured, then scaled in place
-    let mut unit: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
-    let extent = unit.iter().map(|c| c.extent()).fold(0.0, f64::max);
-    let (size, inv) = power_of_two(extent);
+    let folded: Vec<ContactColumns<D>> = cols.iter().map(|c| c.folded()).collect();
+    let extent = |cols: &[ContactColumns<D>]| cols.iter().map(|c| c.extent()).fold(0.0, f64::max);
+    if let Some((capped, mask)) = spin_capped(&folded) {
+        // torsion that dwarfs the grasp: solved capped, the interval carried back
+        // (super::spin_cap)
+        let (size, inv) = power_of_two(extent(&capped));
+        let r = distance_of_folded(capped, size, inv, criterion, opts, coaxial);
+        let (size, inv) = power_of_two(extent(&folded));
+        let unit: Vec<ContactColumns<D>> = folded.iter().map(|c| c.scaled(inv)).collect();
+        return uncapped(&unit, &mask, size, criterion, opts, r);
+    }
+    let (size, inv) = power_of_two(extent(&folded));
+    distance_of_folded(folded, size, inv, criterion, opts, coaxial)
+}
+
+/// [`distance_of_columns`] of folded columns, normalised by the exact power of two `inv`
+/// (`size = 1/inv`).
+fn distance_of_folded<const D: usize>(
+    mut unit: Vec<ContactColumns<D>>,
+    size: f64,
+    inv: f64,
+    criterion: Criterion,
+    opts: &DistanceOptions,
+    coaxial: bool,
+) -> Distance<D> {
     for c in &mut unit {
         *c = c.scaled(inv);
     }
@@ -287,13 +311,42 @@ fn distance_of_columns<const D: usize>(
         threshold: opts.threshold.map(|t| t * inv),
         ..*opts
     };
-    if criterion == Criterion::W1 && opts.cone == Cone::Exact {
-        unit = linear_soft_fingers_as_pieces(&unit);
-    }
-    let mut r = coaxial
-        .then(|| coaxial_distance(&unit, criterion, opts))
-        .flatten()
-        .unwrap_or_else(|| unit_distance(&unit, criterion, opts));
+    let solve = |cols: &[ContactColumns<D>], criterion: Criterion, opts: &DistanceOptions| {
+        coaxial
+            .then(|| coaxial_distance(cols, criterion, opts))
+            .flatten()
+            .unwrap_or_else(|| unit_distance(cols, criterion, opts))
+    };
+    let w1_columns = |unit: &[ContactColumns<D>]| {
+        if opts.cone == Cone::Exact {
+            linear_soft_fingers_as_pieces(unit)
+        } else {
+            unit.to_vec()
+        }
+    };
+    let mut r = match criterion {
+        Criterion::W1 => solve(&w1_columns(&unit), criterion, opts).0,
+        Criterion::WM => {
+            let (r, flat) = solve(&unit, criterion, opts);
+            let set1 = WrenchSet {
+                cols: &unit,
+                criterion: Criterion::W1,
+                cone: opts.cone,
+            };
+            if needs_w1(&r, flat, unit.len(), set1.zero()) {
+                // the W_c^1 answer exactly as a W_c^1 call computes it (no threshold)
+                let plain = DistanceOptions {
+                    threshold: None,
+                    ..*opts
+                };
+                let (r1, _) = solve(&w1_columns(&unit), Criterion::W1, &plain);
+                let set = WrenchSet { criterion, ..set1 };
+                agree_with_w1(&set, r, &r1, opts.tol)
+            } else {
+                r
+            }
+        }
+    };
     r.d *= size;
     r.bound *= size;
     r
@@ -336,63 +389,11 @@ fn linear_soft_fingers_as_pieces<const D: usize>(
     out
 }
 
-/// A spatial grasp whose contacts all lie on one line with their normals along it: the distance
-/// on the 5-D slice of [`super::coaxial`] (its worst directions form a circle in six
-/// dimensions), or on the 4-D slice when its frictional contacts sit at two ends (a parallel
-/// jaw); `None` for any other grasp.
-fn coaxial_distance<const D: usize>(
-    cols: &[ContactColumns<D>],
-    criterion: Criterion,
-    opts: &DistanceOptions,
-) -> Option<Distance<D>> {
-    if D != 6 {
-        return None;
-    }
-    let six = |v: &[f64; D]| -> [f64; 6] { std::array::from_fn(|k| v[k]) };
-    let cols6: Vec<ContactColumns<6>> = cols
-        .iter()
-        .map(|c| ContactColumns {
-            a: six(&c.a),
-            b: six(&c.b),
-            c: six(&c.c),
-            s: six(&c.s),
-            model: c.model,
-        })
-        .collect();
-    let e = coaxial_axis(&cols6, opts.cone)?;
-    let frame = axis_frame(&e);
-    Some(if two_ended(&frame, &cols6) {
-        on_slice(&frame, &SLICE4, &cols6, criterion, opts)
-    } else {
-        on_slice(&frame, &SLICE5, &cols6, criterion, opts)
-    })
-}
-
-/// The distance on the slice of `rows` of [`super::coaxial`], lifted back to `D` dimensions.
-fn on_slice<const K: usize, const D: usize>(
-    frame: &[[f64; 6]; 6],
-    rows: &[usize; K],
-    cols6: &[ContactColumns<6>],
-    criterion: Criterion,
-    opts: &DistanceOptions,
-) -> Distance<D> {
-    let r = unit_distance(&sliced(frame, rows, cols6), criterion, opts);
-    let u = lift(frame, rows, &r.u.into());
-    Distance {
-        d: r.d,
-        u: SVector::from_fn(|k, _| u[k]),
-        force_closure: r.force_closure,
-        bound: r.bound,
-        certified: r.certified,
-        iterations: r.iterations,
-    }
-}
-
 /// The answer from a certified interval `[d, bound]` attained at `u` (ZQ eq. 8's three cases):
 /// values within the set's zero of the origin are the boundary case `d = 0` (not force
 /// closure, whatever the rounding in this frame); `force_closure ⇔ d < 0`; `certified` only
 /// when `bound − d ≤ tol·|d|`.
-fn answer<const D: usize>(
+pub(super) fn answer<const D: usize>(
     d: f64,
     bound: f64,
     u: [f64; D],
@@ -415,55 +416,14 @@ fn answer<const D: usize>(
     }
 }
 
-/// [`distance_of`] on a wrench set of extent about one.
-///
-/// A `W_c^M` search whose budget ran out with its interval `[d, bound]` straddling zero (a
-/// boundary grasp whose polytope lagged: `d = −1.5e-11`, `bound = 4e-16`, "force closure") is
-/// settled by `W_c^1`, which holds the same origin on its boundary or in its interior: every
-/// primitive set `W_i` lies in `W_c^1`, so a direction `u` that supports `W_c^1` at the origin
-/// (`q_{W_c^1}(u) = 0`) puts every `W_i`, and so their Minkowski sums, in `{uᵀx ≥ 0}`, and
-/// `q_{W_c^M}(u) = 0` is attained; a force-closure `W_c^1` bounds `d(0, W_c^M) ≤ d(0, W_c^1) < 0`
-/// (`W_c^1 ⊂ W_c^M`).
-fn unit_distance<const D: usize>(
+/// [`distance_of`] on a wrench set of extent about one: GJK, then the inner polytope and the
+/// polish; and whether the set was found flat (no interior, the origin on it: `d = 0` whatever
+/// the criterion, see [`super::criteria_agree`]).
+pub(super) fn unit_distance<const D: usize>(
     cols: &[ContactColumns<D>],
     criterion: Criterion,
     opts: &DistanceOptions,
-) -> Distance<D> {
-    let r = unit_distance_search(cols, criterion, opts);
-    if criterion != Criterion::WM || r.certified || !r.force_closure {
-        return r;
-    }
-    let set = WrenchSet {
-        cols,
-        criterion,
-        cone: opts.cone,
-    };
-    let zero = set.zero();
-    if r.bound < -zero {
-        return r;
-    }
-    let r1 = unit_distance_search(cols, Criterion::W1, opts);
-    let iterations = r.iterations + r1.iterations;
-    if r1.force_closure {
-        let bound = r.bound.min(r1.bound).max(r.d);
-        let u: [f64; D] = r.u.into();
-        return answer(r.d, bound, u, zero, opts.tol, iterations);
-    }
-    let u: [f64; D] = r1.u.into();
-    let q = set.q(&u);
-    if q > r.d {
-        answer(q, r.bound.max(q), u, zero, opts.tol, iterations)
-    } else {
-        r
-    }
-}
-
-/// The search of [`unit_distance`]: GJK, then the inner polytope and the polish.
-fn unit_distance_search<const D: usize>(
-    cols: &[ContactColumns<D>],
-    criterion: Criterion,
-    opts: &DistanceOptions,
-) -> Distance<D> {
+) -> (Distance<D>, bool) {
     let set1 = WrenchSet {
         cols,
         criterion: Criterion::W1,
@@ -479,12 +439,20 @@ fn unit_distance_search<const D: usize>(
             upper,
             iterations,
             converged,
-        } if converged || lower > 0.0 || criterion != Criterion::W1 => {
-            return answer(lower, upper, u, set1.zero(), opts.tol, iterations);
+        } if converged || lower > 0.0 => {
+            // `W_c^1` is separated from the origin (or touches it to the audit width), and
+            // then `d(0, W_c^M) = d(0, W_c^1)` (module docs), so the interval serves both.
+            return (
+                answer(lower, upper, u, set1.zero(), opts.tol, iterations),
+                false,
+            );
         }
         // GJK stalled (a degenerate corral) with the origin within its gap of the set: its
         // interval straddles zero and says nothing of force closure, so the inner polytope
-        // settles it, and the tighter of the two intervals is kept (both are valid).
+        // settles it, and the tighter of the two intervals is kept (both are valid: `upper`
+        // bounds `d(0, W_c^1) ≥ d(0, W_c^M)`). GJK's `lower` is a value of `q_{W_c^1}` at `u`;
+        // for `W_c^M` the value attained there is `q_{W_c^M}(u)`, lower (eq. 39–40 ≤ eq. 38):
+        // taking `W_c^1`'s gave a `d` above the true `W_c^M` distance on a coaxial soft pair.
         Nearest::Separated {
             u,
             lower,
@@ -492,13 +460,17 @@ fn unit_distance_search<const D: usize>(
             iterations,
             ..
         } => {
-            let r = unit_distance_inside(cols, criterion, opts, &[], iterations);
+            let lower = match criterion {
+                Criterion::W1 => lower,
+                Criterion::WM => WrenchSet { criterion, ..set1 }.q(&u),
+            };
+            let (r, flat) = unit_distance_inside(cols, criterion, opts, &[], iterations);
             let (d, du) = if lower > r.d {
                 (lower, u)
             } else {
                 (r.d, r.u.into())
             };
-            return answer(
+            let r = answer(
                 d,
                 r.bound.min(upper),
                 du,
@@ -506,6 +478,7 @@ fn unit_distance_search<const D: usize>(
                 opts.tol,
                 r.iterations,
             );
+            return (r, flat);
         }
         Nearest::Inside { corral, iterations } => (corral, iterations),
     };
@@ -520,7 +493,7 @@ fn unit_distance_inside<const D: usize>(
     opts: &DistanceOptions,
     corral: &[[f64; D]],
     iterations: usize,
-) -> Distance<D> {
+) -> (Distance<D>, bool) {
     let set1 = WrenchSet {
         cols,
         criterion: Criterion::W1,
@@ -547,14 +520,15 @@ fn unit_distance_inside<const D: usize>(
             iterations: it2,
         } if !converged && decide.is_some_and(|r| lower > r || upper < r) => {
             // decided by the threshold: the interval is all that was asked
-            answer(
+            let r = answer(
                 -upper,
                 (-lower).min(inside),
                 scale(-1.0, &nu),
                 zero,
                 opts.tol,
                 iterations + it2,
-            )
+            );
+            (r, false)
         }
         Inscribed::Radius {
             lower,
@@ -594,19 +568,21 @@ fn unit_distance_inside<const D: usize>(
                 }
             }
             let (nu_b, r_hi) = best;
-            answer(
+            let r = answer(
                 -r_hi,
                 (-lower).min(inside),
                 scale(-1.0, &nu_b),
                 zero,
                 opts.tol,
                 iterations + it2,
-            )
+            );
+            (r, false)
         }
         // The origin is outside after all, but within GJK's tolerance of the set:
         // `d ∈ [−h, 1e-13·radius]`, zero to rounding.
         Inscribed::Separated { nu, h } => {
-            answer(-h, inside, scale(-1.0, &nu), zero, opts.tol, iterations)
+            let r = answer(-h, inside, scale(-1.0, &nu), zero, opts.tol, iterations);
+            (r, false)
         }
         // Empty interior, the origin in the set (to GJK's tolerance): `d = 0`, attained (to
         // rounding) on both sides of the flat set's normal.
@@ -614,7 +590,7 @@ fn unit_distance_inside<const D: usize>(
             let neg = scale(-1.0, &nu);
             let (qp, qn) = (set.q(&nu), set.q(&neg));
             let (u, q) = if qp >= qn { (nu, qp) } else { (neg, qn) };
-            answer(q, inside, u, zero, opts.tol, iterations)
+            (answer(q, inside, u, zero, opts.tol, iterations), true)
         }
     }
 }
