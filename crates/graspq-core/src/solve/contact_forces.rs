@@ -19,11 +19,14 @@
 //! ```
 //!
 //! Before the solve the torque rows are divided by the largest moment arm `L` of the columns and
-//! the wrench by its norm `ν` (both rounded to powers of two, so scaling back is exact), which
-//! makes the data of order one and clarabel's tolerances relative. After the solve every contact's
+//! the wrench by its largest entry and then its norm `ν` (all rounded to powers of two and
+//! computed without squares that could overflow, [`super::load_scale`], so scaling back is exact
+//! for any representable load), which makes the data of order one and clarabel's tolerances
+//! relative. After the solve every contact's
 //! variables are projected onto their cone (and, for the ray, onto the normal-force bound), so
 //! the returned forces satisfy the cones up to rounding; the equality residual left by the solver
 //! is of the order of its tolerance (1e-10 of `‖w‖`).
+use super::load_scale::{ScaledLoad, exponent, safe_norm, scale_load, times_pow2};
 use crate::wrench::contact::ContactModel;
 use crate::wrench::grasp_matrix::ContactColumns;
 use clarabel::algebra::CscMatrix;
@@ -115,17 +118,14 @@ impl Layout {
     }
 }
 
-/// Nearest power of two of a positive finite number (1 otherwise).
+/// Nearest power of two of a positive finite number (1 otherwise), kept a normal number whose
+/// reciprocal is one too.
 pub(super) fn pow2(x: f64) -> f64 {
-    if x > 0.0 && x.is_finite() {
-        2f64.powi(x.log2().round() as i32)
-    } else {
-        1.0
-    }
+    times_pow2(1.0, exponent(x).clamp(-1022, 1022))
 }
 
 fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+    safe_norm(v)
 }
 
 /// The sparse model `A x + s = b`, `s ∈ K`, built row by row.
@@ -227,10 +227,10 @@ pub(super) fn contact_model<const D: usize>(
         for (c, lay) in cols.iter().zip(&layouts) {
             e.push((lay.start, c.a[r] * unit));
             for (k, col) in [&c.b, &c.c].into_iter().take(lay.tangents).enumerate() {
-                e.push((lay.start + 1 + k, col[r] * lay.mu * unit));
+                e.push((lay.start + 1 + k, col[r] * unit * lay.mu));
             }
             if lay.spin {
-                e.push((lay.start + 1 + lay.tangents, c.s[r] * lay.mu_s * unit));
+                e.push((lay.start + 1 + lay.tangents, c.s[r] * unit * lay.mu_s));
             }
         }
         m.row(&e, 0.0);
@@ -282,9 +282,9 @@ pub(super) fn run(m: &Model, q: &[f64]) -> Option<(Vec<f64>, f64, f64, SolverSta
     Some((s.x.clone(), s.obj_val, s.obj_val_dual, s.status))
 }
 
-/// Projects a contact's variables onto its cone and returns them in the user's units
-/// (`scale` multiplies every force).
-fn load_of(x: &[f64], lay: &Layout, scale: f64) -> ContactLoad {
+/// Projects a contact's variables onto its cone and returns them in the user's units (every
+/// force is multiplied by `2^e`, exactly).
+fn load_of(x: &[f64], lay: &Layout, e: i32) -> ContactLoad {
     let fn_ = x[lay.start].max(0.0);
     let mut g = [0.0; 2];
     g[..lay.tangents].copy_from_slice(&x[lay.start + 1..lay.start + 1 + lay.tangents]);
@@ -304,9 +304,9 @@ fn load_of(x: &[f64], lay: &Layout, scale: f64) -> ContactLoad {
         sigma *= k;
     }
     ContactLoad {
-        normal: fn_ * scale,
-        tangential: [lay.mu * g[0] * scale, lay.mu * g[1] * scale],
-        spin: lay.mu_s * sigma * scale,
+        normal: times_pow2(fn_, e),
+        tangential: [times_pow2(lay.mu * g[0], e), times_pow2(lay.mu * g[1], e)],
+        spin: times_pow2(lay.mu_s * sigma, e),
     }
 }
 
@@ -318,16 +318,6 @@ pub(super) fn arm<const D: usize>(cols: &[ContactColumns<D>], force_rows: usize)
         .map(|v| norm(&v[force_rows..]))
         .fold(0.0, f64::max);
     pow2(l)
-}
-
-/// The wrench with torque rows divided by `l`, and its norm rounded to a power of two.
-fn scaled_wrench<const D: usize>(w: &[f64; D], force_rows: usize, l: f64) -> ([f64; D], f64) {
-    let mut s = *w;
-    for v in s.iter_mut().skip(force_rows) {
-        *v /= l;
-    }
-    let nu = pow2(norm(&s));
-    (s.map(|v| v / nu), nu)
 }
 
 fn is_solved(status: SolverStatus) -> bool {
@@ -349,7 +339,7 @@ pub(crate) fn ray<const D: usize>(
     bound: NormalBound,
 ) -> ConicAnswer {
     let l = arm(cols, force_rows);
-    let (ws, nu) = scaled_wrench(w, force_rows, l);
+    let ScaledLoad { unit: ws, exponent: e } = scale_load(w, force_rows, l);
     let (mut m, layouts) = contact_model(cols, force_rows, l, 1);
     let t = m.n - 1;
     for (r, &v) in ws.iter().enumerate() {
@@ -391,17 +381,18 @@ pub(crate) fn ray<const D: usize>(
         };
     }
     let ts = x[t];
-    let gap = interval(p, d) / nu;
+    // t w = t·2^e·(w 2^−e): the user's t is the scaled one times 2^−e
+    let gap = times_pow2(interval(p, d), -e);
     if !ts.is_finite() || ts <= ZERO_T {
         return ConicAnswer {
             value: 0.0,
-            gap: gap + ts.max(0.0) / nu,
+            gap: gap + times_pow2(ts.max(0.0), -e),
             loads: zeros,
             solved: is_solved(status),
             infeasible: false,
         };
     }
-    let mut loads: Vec<ContactLoad> = layouts.iter().map(|lay| load_of(&x, lay, 1.0)).collect();
+    let mut loads: Vec<ContactLoad> = layouts.iter().map(|lay| load_of(&x, lay, 0)).collect();
     // the normal-force bound, restored exactly (the cones are cones, so scaling keeps them)
     let shrink = |l: &mut ContactLoad, k: f64| {
         l.normal *= k;
@@ -421,7 +412,7 @@ pub(crate) fn ray<const D: usize>(
             .for_each(|l| shrink(l, 1.0 / l.normal)),
     }
     ConicAnswer {
-        value: ts / nu,
+        value: times_pow2(ts, -e),
         gap,
         loads,
         solved: is_solved(status),
@@ -448,7 +439,7 @@ pub(crate) fn balance<const D: usize>(
         };
     }
     let l = arm(cols, force_rows);
-    let (ws, nu) = scaled_wrench(w_ext, force_rows, l);
+    let ScaledLoad { unit: ws, exponent: e } = scale_load(w_ext, force_rows, l);
     let extra = usize::from(objective == BalanceObjective::Max);
     let (mut m, layouts) = contact_model(cols, force_rows, l, extra);
     for (r, &v) in ws.iter().enumerate() {
@@ -506,14 +497,14 @@ pub(crate) fn balance<const D: usize>(
             };
         }
     }
-    let loads: Vec<ContactLoad> = layouts.iter().map(|lay| load_of(&x, lay, nu)).collect();
+    let loads: Vec<ContactLoad> = layouts.iter().map(|lay| load_of(&x, lay, e)).collect();
     let value = match objective {
         BalanceObjective::Sum => loads.iter().map(|l| l.normal).sum(),
         BalanceObjective::Max => loads.iter().map(|l| l.normal).fold(0.0, f64::max),
     };
     ConicAnswer {
         value,
-        gap: interval(p, d) * nu,
+        gap: times_pow2(interval(p, d), e),
         loads,
         solved: is_solved(status),
         infeasible: false,

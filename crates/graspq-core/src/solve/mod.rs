@@ -2,6 +2,7 @@
 pub(crate) mod contact_forces;
 pub mod enclosing;
 pub(crate) mod internal_force;
+pub(crate) mod load_scale;
 pub(crate) mod max_min_step;
 mod maximise;
 pub(crate) mod section_support;

@@ -126,6 +126,52 @@ pub(super) fn check_wrench(item: &str, w: &[f64], nonzero: bool) -> Result<()> {
     Ok(())
 }
 
+/// The entry of `w` of largest magnitude, with its index (for messages about the load's size).
+fn largest(w: &[f64]) -> (usize, f64) {
+    w.iter()
+        .enumerate()
+        .fold((0, 0.0), |(k, m), (i, &x)| if x.abs() > m.abs() { (i, x) } else { (k, m) })
+}
+
+/// The ray's `t` must be a finite number in the user's units: the solve itself runs on the load
+/// scaled to order one ([`crate::solve::load_scale`]), so only `t = t(w/‖w‖)/‖w‖` itself can
+/// overflow, for a load so small that no `f64` holds the multiple (a genuine limit of `f64`).
+pub(super) fn check_ray(item: &str, w: &[f64], ans: &ConicAnswer) -> Result<()> {
+    if ans.value.is_finite() {
+        return Ok(());
+    }
+    let (index, value) = largest(w);
+    Err(GraspqError::OutOfRange {
+        item: item.into(),
+        index,
+        requirement: "large enough that the ray's multiple t = t(w/|w|)/|w| is a finite f64 \
+                      (it overflows for this load)"
+            .into(),
+        value,
+    })
+}
+
+/// The balancing forces must be finite in the user's units: they are the scaled problem's times
+/// `2^e` ([`crate::solve::load_scale`]) and overflow only for a load near `f64::MAX` that needs
+/// larger forces than any `f64` (a genuine limit of `f64`).
+fn check_forces(w: &[f64], ans: &ConicAnswer) -> Result<()> {
+    let finite = |l: &crate::solve::contact_forces::ContactLoad| {
+        l.normal.is_finite() && l.spin.is_finite() && l.tangential.iter().all(|x| x.is_finite())
+    };
+    if ans.loads.iter().all(finite) && (ans.infeasible || !ans.solved || ans.value.is_finite()) {
+        return Ok(());
+    }
+    let (index, value) = largest(w);
+    Err(GraspqError::OutOfRange {
+        item: "w_ext".into(),
+        index,
+        requirement: "small enough that the balancing contact forces are finite f64 numbers \
+                      (they overflow for this load)"
+            .into(),
+        value,
+    })
+}
+
 /// The world force of each contact from its normal and tangential components: the force rows
 /// of the columns `a, b, c` (unit normal and tangential forces).
 fn forces_of<const D: usize, const F: usize>(
@@ -190,6 +236,7 @@ impl SpatialGrasp {
         check_wrench("w", w, true)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector3::zeros))?;
         let ans = ray(&cols, 3, w, NormalBound::of(criterion));
+        check_ray("w", w, &ans)?;
         Ok(ray_result(&cols, ans))
     }
 
@@ -206,6 +253,7 @@ impl SpatialGrasp {
         check_wrench("w_ext", w_ext, false)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector3::zeros))?;
         let ans = balance(&cols, 3, w_ext, objective_of(objective));
+        check_forces(w_ext, &ans)?;
         Ok(forces_result(&cols, ans))
     }
 }
@@ -222,6 +270,7 @@ impl PlanarGrasp {
         check_wrench("w", w, true)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector2::zeros))?;
         let ans = ray(&cols, 2, w, NormalBound::of(criterion));
+        check_ray("w", w, &ans)?;
         Ok(ray_result(&cols, ans))
     }
 
@@ -235,6 +284,7 @@ impl PlanarGrasp {
         check_wrench("w_ext", w_ext, false)?;
         let cols = self.physical_columns(&about.unwrap_or_else(Vector2::zeros))?;
         let ans = balance(&cols, 2, w_ext, objective_of(objective));
+        check_forces(w_ext, &ans)?;
         Ok(forces_result(&cols, ans))
     }
 }

@@ -16,11 +16,12 @@
 //!   `λ w_k ∈ W`, and `λ = min_k t(w_k)`, the rays of [`super::forces`].
 use super::aggregate::Criterion;
 use super::distance::{DistanceOptions, distance_of_linear_image};
-use super::forces::check_wrench;
+use super::forces::{check_ray, check_wrench};
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use super::preimage::section_radius;
 use crate::error::{GraspqError, Result};
 use crate::solve::contact_forces::{NormalBound, ray};
+use crate::solve::load_scale::{exponent, times_pow2};
 use nalgebra::{DMatrix, SVector, Vector2, Vector3};
 
 /// What limits the scale: the worst direction of an ellipsoid or the worst vertex of a polytope.
@@ -49,8 +50,10 @@ pub struct TaskScale<const D: usize> {
     pub worst: TaskWorst<D>,
 }
 
-/// `T` must be finite, of shape `D × k` with `1 ≤ k ≤ D`, and of full column rank.
-fn check_ellipsoid<const D: usize>(t: &DMatrix<f64>) -> Result<()> {
+/// `T = 2^e t` must be finite, of shape `D × k` with `1 ≤ k ≤ D`, and of full column rank
+/// (`t` is `T` scaled to order one, non-finite entries left as they were; messages give `T`'s
+/// values).
+fn check_ellipsoid<const D: usize>(t: &DMatrix<f64>, e: i32) -> Result<()> {
     let k = t.ncols();
     if t.nrows() != D || k == 0 || k > D {
         return Err(GraspqError::Shape {
@@ -77,6 +80,7 @@ fn check_ellipsoid<const D: usize>(t: &DMatrix<f64>) -> Result<()> {
         (lo.min(s), hi.max(s))
     });
     if hi <= 0.0 || lo <= 1e-12 * hi {
+        let (lo, hi) = (times_pow2(lo, e), times_pow2(hi, e));
         return Err(GraspqError::Degenerate {
             item: "ellipsoid".into(),
             reason: format!(
@@ -114,7 +118,45 @@ fn ellipsoid_scale<const D: usize>(
     opts: &DistanceOptions,
 ) -> Result<TaskScale<D>> {
     opts.validate()?;
-    check_ellipsoid::<D>(t)?;
+    // `T = 2^e T'` with `T'` of order one (exact): `λ S ⊂ W` ⇔ `(2^e λ) S' ⊂ W`, so `λ` is the
+    // scale of `S'` times `2^−e` and the worst point `T v*` is `T' v*` times `2^e`. Unscaled, an
+    // ellipsoid of size 1e155 or 1e-250 loses its singular values to overflow or underflow.
+    let top = t.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let e = exponent(top);
+    let unit_t = t.map(|x| times_pow2(x, -e));
+    check_ellipsoid::<D>(&unit_t, e)?;
+    let out = unit_ellipsoid_scale(cols, &unit_t, criterion, opts)?;
+    let worst = match out.worst {
+        TaskWorst::Direction(v) => TaskWorst::Direction(v.map(|x| times_pow2(x, e))),
+        w => w,
+    };
+    let scale = times_pow2(out.scale, -e);
+    if !scale.is_finite() {
+        let (r, c) = t.iamax_full();
+        return Err(GraspqError::OutOfRange {
+            item: "ellipsoid".into(),
+            index: r * t.ncols() + c,
+            requirement: "large enough that the scale λ (the ellipsoid's inverse size times \
+                          the grasp's) is a finite f64 (it overflows for this ellipsoid)"
+                .into(),
+            value: t[(r, c)],
+        });
+    }
+    Ok(TaskScale {
+        scale,
+        bound: times_pow2(out.bound, -e),
+        certified: out.certified,
+        worst,
+    })
+}
+
+/// [`ellipsoid_scale`] for a checked `T` whose largest entry is about one.
+fn unit_ellipsoid_scale<const D: usize>(
+    cols: &[ContactColumns<D>],
+    t: &DMatrix<f64>,
+    criterion: Criterion,
+    opts: &DistanceOptions,
+) -> Result<TaskScale<D>> {
     if t.ncols() < D {
         return section_radius(cols, t, criterion, opts);
     }
@@ -165,6 +207,7 @@ fn polytope_scale<const D: usize>(
             continue;
         }
         let r = ray(cols, force_rows, w, NormalBound::of(criterion));
+        check_ray(&format!("wrenches[{k}]"), w, &r)?;
         all_solved &= r.solved;
         let upper = r.value + r.gap.max(0.0);
         best = Some(match best {
