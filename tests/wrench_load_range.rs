@@ -123,12 +123,7 @@ fn rays_forces_and_task_scales_of_the_issue_sizes_match_the_unit_load() {
             );
             assert!(f.gap < 1e-6 * f.value, "{crit} k = {k:e}: gap {}", f.gap);
             let s = g
-                .task_scale_wrenches(
-                    &[times(k, &minus)],
-                    None,
-                    crit,
-                    &DistanceOptions::default(),
-                )
+                .task_scale_wrenches(&[times(k, &minus)], None, crit, &DistanceOptions::default())
                 .unwrap();
             assert!(
                 agree(s.scale * k, 0.0, s1.scale, s1.bound - s1.scale),
@@ -149,7 +144,10 @@ fn a_power_of_two_load_gives_the_same_bits() {
         let k = 2f64.powi(j);
         let r = g.ray(&times(k, &LOAD), None, Criterion::WM).unwrap();
         assert_eq!(r.t, r1.t / k, "2^{j}");
-        assert_eq!(r.forces, r1.forces, "2^{j}: the forces of a ray are bounded, not scaled");
+        assert_eq!(
+            r.forces, r1.forces,
+            "2^{j}: the forces of a ray are bounded, not scaled"
+        );
         let f = g
             .contact_forces(&times(k, &LOAD), None, ForceObjective::Sum)
             .unwrap();
@@ -161,7 +159,11 @@ fn a_power_of_two_load_gives_the_same_bits() {
 #[test]
 fn ellipsoids_of_every_size_give_the_same_scale() {
     let g = closure_grasp(11, ContactKind::Pcwf);
-    let t = DMatrix::from_fn(6, 6, |r, c| if r == c { 1.0 + 0.1 * r as f64 } else { 0.05 });
+    let t = DMatrix::from_fn(
+        6,
+        6,
+        |r, c| if r == c { 1.0 + 0.1 * r as f64 } else { 0.05 },
+    );
     let t3 = t.columns(0, 3).into_owned();
     let opts = DistanceOptions::default();
     for crit in [Criterion::W1, Criterion::WM] {
@@ -170,10 +172,17 @@ fn ellipsoids_of_every_size_give_the_same_scale() {
         assert!(s1.scale > 0.0 && p1.scale > 0.0);
         for k in [1e155, 1e300, 1e-250, 1e-300, 2f64.powi(-900)] {
             // both intervals hold the true λ (scaled by k), so they overlap
-            let s = g.task_scale_ellipsoid(&(&t * k), None, crit, &opts).unwrap();
+            let s = g
+                .task_scale_ellipsoid(&(&t * k), None, crit, &opts)
+                .unwrap();
             assert!(overlap(&s, k, &s1), "{crit} k = {k:e}: {s:?} vs {s1:?}");
-            let p = g.task_scale_ellipsoid(&(&t3 * k), None, crit, &opts).unwrap();
-            assert!(overlap(&p, k, &p1), "{crit} k = {k:e}: section {p:?} vs {p1:?}");
+            let p = g
+                .task_scale_ellipsoid(&(&t3 * k), None, crit, &opts)
+                .unwrap();
+            assert!(
+                overlap(&p, k, &p1),
+                "{crit} k = {k:e}: section {p:?} vs {p1:?}"
+            );
         }
     }
 }
@@ -195,19 +204,34 @@ fn contacts_far_from_the_default_origin_are_accepted_as_distance_accepts_them() 
         let big = issue_grasp(lambda);
         assert!(big.distance(Criterion::W1).force_closure);
         // a length unit λ times smaller: torques times λ, forces and t unchanged
-        let w = [LOAD[0], LOAD[1], LOAD[2], LOAD[3] * lambda, LOAD[4] * lambda, LOAD[5] * lambda];
+        let w = [
+            LOAD[0],
+            LOAD[1],
+            LOAD[2],
+            LOAD[3] * lambda,
+            LOAD[4] * lambda,
+            LOAD[5] * lambda,
+        ];
         for crit in [Criterion::W1, Criterion::WM] {
             let r1 = g.ray(&LOAD, None, crit).unwrap();
             let r = big.ray(&w, None, crit).unwrap();
             if exact {
                 assert_eq!(r.t, r1.t, "{crit} λ = {lambda:e}");
             } else {
-                assert!(agree(r.t, r.gap, r1.t, r1.gap), "{crit} λ = {lambda:e}: {} vs {}", r.t, r1.t);
+                assert!(
+                    agree(r.t, r.gap, r1.t, r1.gap),
+                    "{crit} λ = {lambda:e}: {} vs {}",
+                    r.t,
+                    r1.t
+                );
             }
         }
         let f1 = g.contact_forces(&LOAD, None, ForceObjective::Max).unwrap();
         let f = big.contact_forces(&w, None, ForceObjective::Max).unwrap();
-        assert!(f.feasible && agree(f.value, f.gap, f1.value, f1.gap), "λ = {lambda:e}");
+        assert!(
+            f.feasible && agree(f.value, f.gap, f1.value, f1.gap),
+            "λ = {lambda:e}"
+        );
         let s = big
             .task_scale_wrenches(&[w], None, Criterion::W1, &DistanceOptions::default())
             .unwrap();
@@ -222,7 +246,10 @@ fn a_ray_that_overflows_names_the_load() {
     let w = times(1e-320, &LOAD);
     let e = g.ray(&w, None, Criterion::W1).unwrap_err();
     assert_eq!(e.kind(), "OutOfRange");
-    assert!(e.to_string().starts_with("w[2] must be large enough"), "{e}");
+    assert!(
+        e.to_string().starts_with("w[2] must be large enough"),
+        "{e}"
+    );
     let e = g
         .task_scale_wrenches(&[LOAD, w], None, Criterion::W1, &DistanceOptions::default())
         .unwrap_err();
@@ -230,18 +257,29 @@ fn a_ray_that_overflows_names_the_load() {
     // the largest load there is needs more force than f64 holds
     let m = f64::MAX;
     let e = g
-        .contact_forces(&[0.5 * m, -0.5 * m, m, 0.0, 0.0, 0.0], None, ForceObjective::Sum)
+        .contact_forces(
+            &[0.5 * m, -0.5 * m, m, 0.0, 0.0, 0.0],
+            None,
+            ForceObjective::Sum,
+        )
         .unwrap_err();
     assert_eq!(e.kind(), "OutOfRange");
-    assert!(e.to_string().starts_with("w_ext[2] must be small enough"), "{e}");
+    assert!(
+        e.to_string().starts_with("w_ext[2] must be small enough"),
+        "{e}"
+    );
 }
 
 #[test]
 fn planar_loads_scale_too() {
-    let contacts = [([1.0, 0.0], [-1.0, 0.0]), ([-1.0, 0.3], [1.0, 0.0]), ([0.2, 0.6], [0.0, -1.0])]
-        .iter()
-        .map(|(p, n)| PlanarContact::pcwf(Vector2::from(*p), Vector2::from(*n), 0.5).unwrap())
-        .collect();
+    let contacts = [
+        ([1.0, 0.0], [-1.0, 0.0]),
+        ([-1.0, 0.3], [1.0, 0.0]),
+        ([0.2, 0.6], [0.0, -1.0]),
+    ]
+    .iter()
+    .map(|(p, n)| PlanarContact::pcwf(Vector2::from(*p), Vector2::from(*n), 0.5).unwrap())
+    .collect();
     let g = PlanarGrasp::new(contacts, TorqueFrame::Invariant).unwrap();
     let w = [0.2, -0.4, 0.1];
     let r1 = g.ray(&w, None, Criterion::W1).unwrap();
@@ -250,7 +288,9 @@ fn planar_loads_scale_too() {
     for k in [1e-300, 1e-200, 1e200, 1e300] {
         let r = g.ray(&w.map(|x| x * k), None, Criterion::W1).unwrap();
         assert!(agree(r.t * k, r.gap * k, r1.t, r1.gap), "k = {k:e}");
-        let f = g.contact_forces(&w.map(|x| x * k), None, ForceObjective::Sum).unwrap();
+        let f = g
+            .contact_forces(&w.map(|x| x * k), None, ForceObjective::Sum)
+            .unwrap();
         assert!(agree(f.value / k, f.gap / k, f1.value, f1.gap), "k = {k:e}");
     }
 }

@@ -339,7 +339,10 @@ pub(crate) fn ray<const D: usize>(
     bound: NormalBound,
 ) -> ConicAnswer {
     let l = arm(cols, force_rows);
-    let ScaledLoad { unit: ws, exponent: e } = scale_load(w, force_rows, l);
+    let ScaledLoad {
+        unit: ws,
+        exponent: e,
+    } = scale_load(w, force_rows, l);
     let (mut m, layouts) = contact_model(cols, force_rows, l, 1);
     let t = m.n - 1;
     for (r, &v) in ws.iter().enumerate() {
@@ -439,7 +442,10 @@ pub(crate) fn balance<const D: usize>(
         };
     }
     let l = arm(cols, force_rows);
-    let ScaledLoad { unit: ws, exponent: e } = scale_load(w_ext, force_rows, l);
+    let ScaledLoad {
+        unit: ws,
+        exponent: e,
+    } = scale_load(w_ext, force_rows, l);
     let extra = usize::from(objective == BalanceObjective::Max);
     let (mut m, layouts) = contact_model(cols, force_rows, l, extra);
     for (r, &v) in ws.iter().enumerate() {

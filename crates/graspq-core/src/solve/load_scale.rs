@@ -101,7 +101,10 @@ mod tests {
     #[test]
     fn the_norm_neither_overflows_nor_underflows() {
         assert!((safe_norm(&[3e200, 4e200]) / 5e200 - 1.0).abs() < 1e-15);
-        assert_eq!(safe_norm(&[3.0 * 2f64.powi(-1060), 4.0 * 2f64.powi(-1060)]), 5.0 * 2f64.powi(-1060));
+        assert_eq!(
+            safe_norm(&[3.0 * 2f64.powi(-1060), 4.0 * 2f64.powi(-1060)]),
+            5.0 * 2f64.powi(-1060)
+        );
         assert_eq!(safe_norm(&[f64::MAX, 0.0]), f64::MAX);
         assert!((safe_norm(&[3e-300, 4e-300]) / 5e-300 - 1.0).abs() < 1e-15);
         assert_eq!(safe_norm(&[0.0, 0.0]), 0.0);

@@ -128,9 +128,10 @@ pub(super) fn check_wrench(item: &str, w: &[f64], nonzero: bool) -> Result<()> {
 
 /// The entry of `w` of largest magnitude, with its index (for messages about the load's size).
 fn largest(w: &[f64]) -> (usize, f64) {
-    w.iter()
-        .enumerate()
-        .fold((0, 0.0), |(k, m), (i, &x)| if x.abs() > m.abs() { (i, x) } else { (k, m) })
+    w.iter().enumerate().fold(
+        (0, 0.0),
+        |(k, m), (i, &x)| if x.abs() > m.abs() { (i, x) } else { (k, m) },
+    )
 }
 
 /// The ray's `t` must be a finite number in the user's units: the solve itself runs on the load
