@@ -330,3 +330,48 @@ proptest! {
         prop_assert_eq!(f.value, f1.value * k);
     }
 }
+
+#[test]
+fn an_ellipsoid_so_small_that_its_scale_overflows_names_its_entry() {
+    let g = issue_grasp(1.0);
+    let opts = DistanceOptions::default();
+    let t = DMatrix::<f64>::identity(6, 6) * 1e-320;
+    let e = g
+        .task_scale_ellipsoid(&t, None, Criterion::W1, &opts)
+        .unwrap_err();
+    assert_eq!(e.kind(), "OutOfRange");
+    assert!(
+        e.to_string()
+            .starts_with("ellipsoid[0] must be large enough"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_torque_no_float_holds_names_the_contact() {
+    // a grasp near f64::MAX is accepted (its invariant frame is about its own centroid), but
+    // about the far side of the origin its torques are not representable
+    let p = [
+        [1.0, 0.0, 0.0],
+        [1.2, 0.3, 0.0],
+        [1.1, -0.2, 0.3],
+        [1.3, 0.1, -0.3],
+    ];
+    let contacts = p
+        .iter()
+        .map(|q| {
+            SpatialContact::pcwf(Vector3::from(*q) * 1e308, Vector3::new(-1.0, 0.0, 0.0), 0.5)
+                .unwrap()
+        })
+        .collect();
+    let g = SpatialGrasp::new(contacts, TorqueFrame::Invariant).unwrap();
+    let e = g
+        .ray(&LOAD, Some(Vector3::new(-1e308, 0.0, 0.0)), Criterion::W1)
+        .unwrap_err();
+    assert_eq!(e.kind(), "OutOfRange");
+    assert!(
+        e.to_string()
+            .starts_with("contacts[0] must be a distance from `about`"),
+        "{e}"
+    );
+}
