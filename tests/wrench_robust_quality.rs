@@ -189,6 +189,26 @@ fn wilson_interval_matches_known_values() {
 }
 
 #[test]
+fn wilson_interval_contains_its_estimate() {
+    // issue 23 item 8: at p = 1 the rounded formula gave hi = 0.9999999999999998
+    for n in 1..=2000usize {
+        for k in [0, 1, n / 3, n / 2, n - 1, n] {
+            let (lo, hi) = wilson_interval(k, n, WILSON_Z);
+            let p = k as f64 / n as f64;
+            assert!(
+                (0.0..=1.0).contains(&lo) && (0.0..=1.0).contains(&hi) && lo <= p && p <= hi,
+                "{k}/{n}: ({lo}, {hi}) must contain {p} within [0, 1]"
+            );
+        }
+        assert_eq!(wilson_interval(n, n, WILSON_Z).1, 1.0, "p = 1 of {n}");
+        assert_eq!(wilson_interval(0, n, WILSON_Z).0, 0.0, "p = 0 of {n}");
+    }
+    // the clamp changes nothing away from the ends: still statsmodels' 5/10
+    let (lo, hi) = wilson_interval(5, 10, WILSON_Z);
+    assert!((lo - 0.236593).abs() < 1e-6 && (hi - 0.763407).abs() < 1e-6);
+}
+
+#[test]
 fn batch_equals_singles() {
     let grasps = [four_finger(0.4), four_finger(0.2)];
     let (mut points, mut normals) = (vec![], vec![]);

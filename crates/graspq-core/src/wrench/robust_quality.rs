@@ -122,7 +122,10 @@ pub struct RobustQuality {
 /// The 95 % normal quantile of the Wilson interval.
 pub const WILSON_Z: f64 = 1.959963984540054;
 
-/// The Wilson score interval of `successes` out of `n` at normal quantile `z`.
+/// The Wilson score interval of `successes` out of `n` at normal quantile `z`, clamped so that
+/// `0 ≤ lo ≤ p̂ ≤ hi ≤ 1` with `p̂ = successes / n`: the rounded formula can land an ulp inside
+/// its own estimate (`p̂ = 1` gave `hi = 0.9999999999999998`), and the interval must contain it.
+/// So `p̂ = 0` gives `lo = 0` and `p̂ = 1` gives `hi = 1` exactly.
 pub fn wilson_interval(successes: usize, n: usize, z: f64) -> (f64, f64) {
     if n == 0 {
         return (0.0, 1.0);
@@ -133,7 +136,9 @@ pub fn wilson_interval(successes: usize, n: usize, z: f64) -> (f64, f64) {
     let denom = 1.0 + z2 / nf;
     let centre = (p + z2 / (2.0 * nf)) / denom;
     let half = z / denom * (p * (1.0 - p) / nf + z2 / (4.0 * nf * nf)).sqrt();
-    ((centre - half).max(0.0), (centre + half).min(1.0))
+    let lo = (centre - half).min(p).max(0.0);
+    let hi = (centre + half).max(p).min(1.0);
+    (lo, hi)
 }
 
 /// numpy's `quantile(x, q)` with `method="linear"` on sorted `x`.
