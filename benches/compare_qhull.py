@@ -118,7 +118,7 @@ def mean_time(fn, repeat):
 
 
 def distances(p, n, t, criterion="w1", **kw):
-    return gq.distance_batch(p, n, MU, criterion=criterion, tangents=t, **FRAME, **kw)
+    return gq.distance_batch(p, n, mu=MU, criterion=criterion, tangents=t, **FRAME, **kw)
 
 
 def check_epsilon(label, eps, d):

@@ -37,7 +37,7 @@ for g in range(0, B, 20):
         assert abs(getattr(s, name) - getattr(batch, name)[g]) <= 1e-9 * (1 + abs(getattr(s, name))), name
 
 # distance_batch: the distances alone, from numpy arrays (here with a full certificate).
-d = gq.distance_batch(P, N, 0.5, criterion="w1", tol=1e-10)
+d = gq.distance_batch(P, N, mu=0.5, criterion="w1", tol=1e-10)
 for g in range(0, B, 20):
     r = gq.Grasp([gq.Contact.pcwf(P[g, i], N[g, i], 0.5) for i in range(m)]).distance("w1", tol=1e-10)
     assert abs(r.d - d[g]) <= 1e-9 * (1 + abs(r.d)), (g, r.d, d[g])
@@ -46,7 +46,7 @@ print(f"distance_batch: {np.count_nonzero(d < 0)} of {B} force closure, first d 
 
 # Per-grasp friction coefficients broadcast: one mu per grasp, or one per contact.
 mu = np.linspace(0.1, 1.0, B)
-d_mu = gq.distance_batch(P, N, mu, criterion="w1", tol=1e-10)
+d_mu = gq.distance_batch(P, N, mu=mu, criterion="w1", tol=1e-10)
 g = B - 1
 r = gq.Grasp([gq.Contact.pcwf(P[g, i], N[g, i], mu[g]) for i in range(m)]).distance("w1", tol=1e-10)
 assert abs(r.d - d_mu[g]) <= 1e-9 * (1 + abs(r.d))

@@ -19,8 +19,14 @@ def test_all_is_exactly_the_native_modules_public_names() -> None:
     native = {n for n in dir(_graspq) if not n.startswith("_")} | {"__version__"}
     assert set(gq.__all__) == native
     assert len(gq.__all__) == len(set(gq.__all__))
+    # the array functions are the native ones behind the keyword convention (graspq/_keywords.py)
+    wrapped = {"distance_batch", "min_friction_batch", "robust_quality", "robust_quality_batch", "score",
+               "score_batch", "optimize_grasp"}
     for name in gq.__all__:
-        assert getattr(gq, name) is getattr(_graspq, name), name
+        if name in wrapped:
+            assert getattr(gq, name).__name__ == name and getattr(gq, name).__doc__ == getattr(_graspq, name).__doc__
+        else:
+            assert getattr(gq, name) is getattr(_graspq, name), name
 
 
 def public_members(cls: type) -> list[str]:
@@ -71,8 +77,8 @@ def test_grasp_methods_cite_zq() -> None:
 def test_unknown_names_list_the_accepted_ones() -> None:
     p = np.tile([[1.0, 0, 0], [-1.0, 0, 0]], (2, 1, 1))
     cases = [
-        (lambda: gq.distance_batch(p, -p, 0.5, contact="soft"), "contact", '"fpc", "pcwf", "sfcl", "sfce"'),
-        (lambda: gq.distance_batch(p, -p, 0.5, criterion="w2"), "criterion", '"w1", "wm"'),
+        (lambda: gq.distance_batch(p, -p, mu=0.5, contact="soft"), "contact", '"fpc", "pcwf", "sfcl", "sfce"'),
+        (lambda: gq.distance_batch(p, -p, mu=0.5, criterion="w2"), "criterion", '"w1", "wm"'),
         (
             lambda: gq.optimize_grasp(gq.Box([0, 0, 0], [1, 1, 1]).to_mesh(2), ["pcwf"], criterion="Q2"),
             "criterion",

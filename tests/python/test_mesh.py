@@ -119,7 +119,7 @@ def test_hammer_search_from_python():
     bounds = [(x, x) for x in x0[:6]] + [(40, 120), (0, math.pi), (40, 120), (math.pi, 2 * math.pi)]
     kinds = ["fpc", "fpc", "fpc", "sfcl", "sfcl"]
     prims = [s1, s2, s3, s4, s4]
-    r = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
+    r = gq.optimize_grasp(prims, kinds, initial=x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
     assert r.value < -0.26  # better than the start (−0.2657)
     assert len(r.history) == 3 and r.history[r.best].value == r.value
     assert r.value == min(t.value for t in r.history)
@@ -138,11 +138,11 @@ def test_hammer_search_from_python():
     for t in r.history:
         assert t.evaluations >= t.iterations + 1 and t.value <= t.start_value
     assert sum(t.screened + t.local_looks for t in r.history) > 0
-    plain = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15, local_look=False)
+    plain = gq.optimize_grasp(prims, kinds, initial=x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15, local_look=False)
     assert all(t.screened == 0 and t.local_looks == 0 for t in plain.history)
     assert plain.value < -0.26
     assert sum(t.evaluations for t in plain.history) > sum(t.evaluations for t in r.history)
-    again = gq.optimize_grasp(prims, kinds, x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
+    again = gq.optimize_grasp(prims, kinds, initial=x0, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
     np.testing.assert_array_equal(r.params, again.params)
     # no initial point: the centre of the bounds, which x0 is
     centred = gq.optimize_grasp(prims, kinds, bounds=bounds, criterion="w1", starts=3, seed=1, mu=0.2, mu_s=0.4, max_iter=15)
@@ -152,7 +152,7 @@ def test_hammer_search_from_python():
 def test_mesh_search_from_python():
     m = gq.Box([0, 0, 0], [40, 15, 15]).to_mesh(3)
     init = np.array([[35, 15, 5], [30, -15, -3], [20, 4, 15], [38, -2, -15]], dtype=float)
-    r = gq.optimize_grasp(m, ["pcwf"] * 4, init, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
+    r = gq.optimize_grasp(m, ["pcwf"] * 4, initial=init, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
     h0 = r.history[0]
     assert h0.value < h0.start_value
     q, _ = m.project(init)
@@ -164,7 +164,7 @@ def test_mesh_search_from_python():
     assert r.value == pytest.approx(gq.score(m, r.points, r.normals, mu=0.3).w1, rel=1e-3)
     # Without initial points every start is a seeded sample: start 0 changes, start 1 is the
     # same (the starts of `graspq mesh search --starts 2 --seed 3`).
-    s = gq.optimize_grasp(m, ["pcwf"] * 4, None, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
+    s = gq.optimize_grasp(m, ["pcwf"] * 4, initial=None, criterion="w1", starts=2, seed=3, mu=0.3, max_iter=10)
     assert not np.array_equal(s.history[0].start, h0.start)
     np.testing.assert_array_equal(s.history[1].start, r.history[1].start)
     assert s.history[1].value == r.history[1].value
@@ -208,7 +208,7 @@ def test_bad_meshes_raise_clear_errors():
         gq.score("not an object", np.zeros((1, 3)), np.zeros((1, 3)))
     for criterion in ("w1", "q"):  # no primitives: a graspq error, not an IndexError
         with pytest.raises(gq.EmptyError):
-            gq.optimize_grasp([], [], [], criterion=criterion)
+            gq.optimize_grasp([], [], initial=[], criterion=criterion)
 
 
 def test_load_obj_and_stl(tmp_path):
@@ -254,7 +254,7 @@ def test_stiffness_search_on_primitives_uses_the_whole_object():
     mb, ms = big.to_mesh(48), small.to_mesh(48)
     union = gq.Mesh(np.vstack([mb.vertices, ms.vertices]), np.vstack([mb.faces, ms.faces + len(mb.vertices)]))
     x0 = [0.3, 0.2, 0.1, 2.4, -0.4, 4.0, 0.2, 3.0]
-    r = gq.optimize_grasp([big, big, big, small], ["pcwf"] * 4, x0, criterion="q", starts=2, seed=4, mu=0.5, max_iter=5)
+    r = gq.optimize_grasp([big, big, big, small], ["pcwf"] * 4, initial=x0, criterion="q", starts=2, seed=4, mu=0.5, max_iter=5)
     sc = gq.score(union, r.points, r.normals, contact="pcwf", mu=0.5)
     assert sc.q is not None and r.value < 0
     assert r.value == pytest.approx(-sc.q, rel=1e-9)

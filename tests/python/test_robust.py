@@ -53,7 +53,7 @@ def test_negative_and_huge_counts_name_the_argument() -> None:
     with pytest.raises(gq.OutOfRangeError, match=r"^cone_edges\[0\] must be >= 0"):
         grasp().distance(cone_edges=-8)
     with pytest.raises(gq.OutOfRangeError, match=r"^starts\[0\] must be >= 0"):
-        gq.optimize_grasp(m, ["pcwf"] * 2, [[1, 0, 0], [-1, 0, 0]], starts=-1)
+        gq.optimize_grasp(m, ["pcwf"] * 2, initial=[[1, 0, 0], [-1, 0, 0]], starts=-1)
 
 
 def test_limits_are_refused_before_allocating() -> None:
@@ -66,15 +66,15 @@ def test_limits_are_refused_before_allocating() -> None:
         grasp().distance(cone_edges=2**32)
     p, n = pairs(2)
     with pytest.raises(gq.ResourceLimitError, match=r"^threads = 10000 exceeds the limit of 256"):
-        gq.distance_batch(p, n, 0.5, threads=10_000)
+        gq.distance_batch(p, n, mu=0.5, threads=10_000)
     with pytest.raises(gq.OutOfRangeError, match=r"^threads\[0\] must be >= 1"):
-        gq.distance_batch(p, n, 0.5, threads=0)
+        gq.distance_batch(p, n, mu=0.5, threads=0)
     with pytest.raises(gq.ResourceLimitError, match=r"^vertices = 400 exceeds the limit of 311"):
         gq.optimal_fixture(regular(400))
     with pytest.raises(gq.ResourceLimitError, match=r"^resolution = 100000 exceeds"):
         gq.Sphere([0, 0, 0], 1.0).to_mesh(100_000)
     with pytest.raises(gq.ResourceLimitError, match=r"^starts = 1000000 exceeds"):
-        gq.optimize_grasp(m, ["pcwf"] * 2, [[1, 0, 0], [-1, 0, 0]], starts=10**6)
+        gq.optimize_grasp(m, ["pcwf"] * 2, initial=[[1, 0, 0], [-1, 0, 0]], starts=10**6)
 
 
 # ---- names, values, files --------------------------------------------------------------------
@@ -83,11 +83,11 @@ def test_limits_are_refused_before_allocating() -> None:
 def test_unknown_names_quote_the_string() -> None:
     p, n = pairs(2)
     with pytest.raises(gq.UnknownNameError, match=r'^contact "soft" is not known; expected one'):
-        gq.distance_batch(p, n, 0.5, contact="soft")
+        gq.distance_batch(p, n, mu=0.5, contact="soft")
     with pytest.raises(gq.UnknownNameError, match=r'^criterion "W2" is not known'):
-        gq.distance_batch(p, n, 0.5, criterion="W2")
+        gq.distance_batch(p, n, mu=0.5, criterion="W2")
     with pytest.raises(gq.UnknownNameError, match=r'expected one of "w1", "wm", "q"'):
-        gq.optimize_grasp(cube(), ["pcwf"] * 2, [[1, 0, 0], [-1, 0, 0]], criterion="Q2")
+        gq.optimize_grasp(cube(), ["pcwf"] * 2, initial=[[1, 0, 0], [-1, 0, 0]], criterion="Q2")
 
 
 def test_objective_of_nan_is_an_error_not_inf() -> None:
@@ -134,19 +134,19 @@ def test_batch_errors_name_the_entry_as_passed() -> None:
     mu = np.full(8, 0.5)
     mu[7] = -1
     with pytest.raises(gq.OutOfRangeError, match=r"^mu\[7\] must be >= 0 \(got -1\)$"):
-        gq.distance_batch(p, n, mu)
+        gq.distance_batch(p, n, mu=mu)
     mu = np.full((8, 2), 0.5)
     mu[3, 1] = np.inf
     with pytest.raises(gq.NonFiniteError, match=r"^mu\[3, 1\] is not finite \(got inf\)$"):
-        gq.distance_batch(p, n, mu)
+        gq.distance_batch(p, n, mu=mu)
     bad = n.copy()
     bad[4, 1] = [0, 0, 0]
     with pytest.raises(gq.NotUnitError, match=r"^normals\[4, 1\] has norm 0"):
-        gq.distance_batch(p, bad, 0.5)
+        gq.distance_batch(p, bad, mu=0.5)
     flat = p.copy()
     flat[5, 1] = flat[5, 0]
     with pytest.raises(gq.DegenerateError, match=r"^grasp 5: contacts is degenerate"):
-        gq.distance_batch(flat, n, 0.5)
+        gq.distance_batch(flat, n, mu=0.5)
     with pytest.raises(gq.DegenerateError, match=r"^grasp 5: contacts is degenerate"):
         gq.score_batch(cube(), flat, n)
     with pytest.raises(gq.NotUnitError, match=r"^normals\[4, 1\]"):
@@ -178,4 +178,4 @@ def test_ctrl_c_interrupts_a_long_batch() -> None:
     rng = np.random.default_rng(1)
     p = rng.normal(size=(200_000, 6, 3))
     n = -p / np.linalg.norm(p, axis=2, keepdims=True)
-    interrupted_within(_thread.interrupt_main, lambda: gq.distance_batch(p, n, 0.5, threads=2))
+    interrupted_within(_thread.interrupt_main, lambda: gq.distance_batch(p, n, mu=0.5, threads=2))

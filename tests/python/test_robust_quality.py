@@ -20,8 +20,8 @@ def four_finger():
 def test_zero_noise_is_the_nominal_grasp():
     p, n = four_finger()
     for mu, fc in [(0.5, True), (0.0, False)]:
-        d = gq.distance_batch(p[None], n[None], mu)[0]
-        r = gq.robust_quality(p, n, mu, samples=12)
+        d = gq.distance_batch(p[None], n[None], mu=mu)[0]
+        r = gq.robust_quality(p, n, mu=mu, samples=12)
         assert r.samples == 12 and r.values.shape == (12,)
         assert np.all(r.values == d)
         assert r.p_force_closure == (1.0 if fc else 0.0)
@@ -31,17 +31,17 @@ def test_zero_noise_is_the_nominal_grasp():
 def test_same_seed_same_bits_whatever_the_threads():
     p, n = four_finger()
     kw = dict(position_sigma=0.03, normal_sigma=0.1, mu_sigma=0.05, samples=30, seed=9)
-    a = gq.robust_quality(p, n, 0.4, threads=1, **kw)
-    b = gq.robust_quality(p, n, 0.4, threads=2, **kw)
+    a = gq.robust_quality(p, n, mu=0.4, threads=1, **kw)
+    b = gq.robust_quality(p, n, mu=0.4, threads=2, **kw)
     assert np.array_equal(a.values, b.values) and a.mean == b.mean and a.p_interval == b.p_interval
-    c = gq.robust_quality(p, n, 0.4, threads=2, **{**kw, "seed": 10})
+    c = gq.robust_quality(p, n, mu=0.4, threads=2, **{**kw, "seed": 10})
     assert not np.array_equal(a.values, c.values)
 
 
 def test_statistics_agree_with_a_numpy_sampler():
     p, n = four_finger()
     mu, sp, sn, sm, k = 0.3, 0.08, 0.25, 0.15, 300
-    r = gq.robust_quality(p, n, mu, position_sigma=sp, normal_sigma=sn, mu_sigma=sm, samples=k, seed=5)
+    r = gq.robust_quality(p, n, mu=mu, position_sigma=sp, normal_sigma=sn, mu_sigma=sm, samples=k, seed=5)
     rng = np.random.default_rng(2024)
     pp = p[None] + sp * rng.normal(size=(k, 4, 3))
     g = rng.normal(size=(k, 4, 3))
@@ -49,7 +49,7 @@ def test_statistics_agree_with_a_numpy_sampler():
     nn = n[None] + sn * g
     nn /= np.linalg.norm(nn, axis=2, keepdims=True)
     mus = np.maximum(0.0, mu + sm * rng.normal(size=k))
-    d = gq.distance_batch(pp, nn, mus)
+    d = gq.distance_batch(pp, nn, mu=mus)
     p_ref = np.mean(d < 0)
     assert 0.05 < p_ref < 0.95
     assert abs(r.p_force_closure - p_ref) <= 4 * math.sqrt(2 * p_ref * (1 - p_ref) / k)
@@ -65,10 +65,10 @@ def test_batch_equals_singles():
     pb = np.stack([p, p * 1.1])
     nb = np.stack([n, n])
     kw = dict(position_sigma=0.02, normal_sigma=0.05, samples=10, seed=3)
-    rs = gq.robust_quality_batch(pb, nb, [0.4, 0.2], **kw)
+    rs = gq.robust_quality_batch(pb, nb, mu=[0.4, 0.2], **kw)
     assert len(rs) == 2
     for k, mu in enumerate([0.4, 0.2]):
-        s = gq.robust_quality(pb[k], nb[k], mu, **kw)
+        s = gq.robust_quality(pb[k], nb[k], mu=mu, **kw)
         assert np.array_equal(s.values, rs[k].values)
 
 
@@ -84,7 +84,7 @@ def test_batch_equals_singles():
 def test_errors(kw, error):
     p, n = four_finger()
     with pytest.raises(error):
-        gq.robust_quality(p, n, 0.4, **kw)
+        gq.robust_quality(p, n, mu=0.4, **kw)
 
 
 def test_an_object_reprojects_the_samples_mesh_or_primitive():
@@ -93,13 +93,28 @@ def test_an_object_reprojects_the_samples_mesh_or_primitive():
     p /= np.linalg.norm(p, axis=1, keepdims=True)
     kw = dict(position_sigma=0.05, samples=40, seed=11)
     sphere = gq.Sphere([0, 0, 0], 1.0)
-    exact = gq.robust_quality(p, -p, 0.5, object=sphere, **kw)
-    meshed = gq.robust_quality(p, -p, 0.5, object=sphere.to_mesh(256), **kw)
-    free = gq.robust_quality(p, -p, 0.5, **kw)
+    exact = gq.robust_quality(p, -p, mu=0.5, object=sphere, **kw)
+    meshed = gq.robust_quality(p, -p, mu=0.5, object=sphere.to_mesh(256), **kw)
+    free = gq.robust_quality(p, -p, mu=0.5, **kw)
     # the primitive is projected exactly; a fine mesh of it agrees to its chord error
     assert abs(meshed.mean - exact.mean) < 2e-3 * abs(exact.mean)
     assert abs(free.mean - exact.mean) > 1e-6
     box = gq.Box([0, 0, 0], [1, 1, 1])
-    assert np.isfinite(gq.robust_quality(p, -p, 0.5, object=box, **kw).mean)
+    assert np.isfinite(gq.robust_quality(p, -p, mu=0.5, object=box, **kw).mean)
     with pytest.raises(TypeError):
-        gq.robust_quality(p, -p, 0.5, object="sphere", **kw)
+        gq.robust_quality(p, -p, mu=0.5, object="sphere", **kw)
+
+
+def test_the_interval_contains_its_estimate_at_the_ends():
+    """Issue 23 item 8: at p = 1 the Wilson upper end was 0.9999999999999998."""
+    p, n = four_finger()
+    for samples in (10, 13, 25, 100):
+        always = gq.robust_quality(p, n, mu=0.5, samples=samples)
+        assert always.p_force_closure == 1.0 and always.p_interval[1] == 1.0
+        assert always.p_interval[0] <= 1.0
+        never = gq.robust_quality(p, n, mu=0.0, samples=samples)
+        assert never.p_force_closure == 0.0 and never.p_interval[0] == 0.0
+    r = gq.robust_quality(p, n, mu=0.3, position_sigma=0.08, normal_sigma=0.25, samples=40, seed=5)
+    lo, hi = r.p_interval
+    assert 0.0 <= lo <= r.p_force_closure <= hi <= 1.0
+

@@ -78,20 +78,20 @@ def test_frame_and_unit_invariance():
 
 def test_batch_matches_single_and_threads():
     p, n = sphere_batch(12, 4)
-    d = gq.distance_batch(p, n, 0.5)
+    d = gq.distance_batch(p, n, mu=0.5)
     assert d.shape == (12,)
     for k in range(12):
         g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
         assert d[k] == g.distance("w1").d
-    d2, u = gq.distance_batch(p, n, 0.5, criterion="wm", threads=2, return_u=True)
+    d2, u = gq.distance_batch(p, n, mu=0.5, criterion="wm", threads=2, return_u=True)
     assert u.shape == (12, 6) and u.flags["C_CONTIGUOUS"]
     np.testing.assert_allclose(np.linalg.norm(u, axis=1), 1.0, rtol=1e-12)
-    np.testing.assert_array_equal(d2, gq.distance_batch(p, n, 0.5, criterion="wm", threads=1))
+    np.testing.assert_array_equal(d2, gq.distance_batch(p, n, mu=0.5, criterion="wm", threads=1))
     # non-force-closure grasps: d1 == dM >= 0
     nfc = d >= 0
     np.testing.assert_allclose(d[nfc], d2[nfc], rtol=1e-9, atol=1e-12)
     # classic form with N = 8 linearised cones (GraspIt!'s epsilon is -d for force closure)
-    lin = gq.distance_batch(p, n, 0.5, torque_origin=[0, 0, 0], length_scale=1.0, cone_edges=8)
+    lin = gq.distance_batch(p, n, mu=0.5, torque_origin=[0, 0, 0], length_scale=1.0, cone_edges=8)
     for k in range(12):
         g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])], [0, 0, 0], 1.0)
         assert lin[k] == g.distance("w1", cone_edges=8).d
@@ -156,12 +156,12 @@ def test_planar_and_soft_fingers_and_classic_metrics():
         (lambda: cuboid(0, 0).distance("w3"), gq.UnknownNameError, 'criterion "w3" is not known'),
         (lambda: gq.Contact.sfcl([0, 0], [0, 1], 0.5, 0.1), gq.UnknownNameError, "planar grasps have no soft fingers"),
         (
-            lambda: gq.distance_batch(np.zeros((2, 3)), np.zeros((2, 3)), 0.5),
+            lambda: gq.distance_batch(np.zeros((2, 3)), np.zeros((2, 3)), mu=0.5),
             gq.ShapeError,
             "points has shape (2, 3), expected (B, m, 3) or (B, m, 2)",
         ),
         (
-            lambda: gq.distance_batch(*sphere_batch(2, 3), 0.5, threads=0),
+            lambda: gq.distance_batch(*sphere_batch(2, 3), mu=0.5, threads=0),
             gq.OutOfRangeError,
             "threads[0] must be >= 1 (got 0)",
         ),
@@ -227,9 +227,10 @@ def test_loose_tol_same_value_wider_certificate(make, crit):
 def test_tol_in_batch_equals_per_grasp_calls():
     p, n = sphere_batch(12, 4)
     for crit in ("w1", "wm"):
-        d, u = gq.distance_batch(p, n, 0.5, criterion=crit, return_u=True, tol=1e-3)
-        # positional: tol is the last parameter, after return_u
-        d_pos = gq.distance_batch(p, n, 0.5, crit, "pcwf", None, None, None, None, None, None, False, 1e-3)
+        d, u = gq.distance_batch(p, n, mu=0.5, criterion=crit, return_u=True, tol=1e-3)
+        # the old positional order (deprecated for one release): tol came last, after return_u
+        with pytest.warns(DeprecationWarning, match=r"passing mu, criterion, .*, tol positionally"):
+            d_pos = gq.distance_batch(p, n, 0.5, crit, "pcwf", None, None, None, None, None, None, False, 1e-3)
         np.testing.assert_array_equal(d, d_pos)
         for k in range(12):
             g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
@@ -240,7 +241,7 @@ def test_tol_in_batch_equals_per_grasp_calls():
                 assert r.bound - r.d <= 1e-3 * abs(r.d)
         # the default batch is the tol=None batch
         np.testing.assert_array_equal(
-            gq.distance_batch(p, n, 0.5, criterion=crit), gq.distance_batch(p, n, 0.5, criterion=crit, tol=None)
+            gq.distance_batch(p, n, mu=0.5, criterion=crit), gq.distance_batch(p, n, mu=0.5, criterion=crit, tol=None)
         )
 
 
@@ -251,7 +252,7 @@ def test_bad_tol_is_out_of_range_naming_tol(bad):
     for call in (
         lambda: g.distance("w1", tol=bad),
         lambda: g.distance("wm", cone_edges=8, tol=bad),
-        lambda: gq.distance_batch(p, n, 0.5, tol=bad),
+        lambda: gq.distance_batch(p, n, mu=0.5, tol=bad),
     ):
         with pytest.raises(gq.OutOfRangeError, match=r"tol\[0\] must be in \(0, 1\)"):
             call()
@@ -259,9 +260,9 @@ def test_bad_tol_is_out_of_range_naming_tol(bad):
 
 def test_return_u_decides_the_return_type():
     p, n = sphere_batch(3, 4)
-    d = gq.distance_batch(p, n, 0.5)
+    d = gq.distance_batch(p, n, mu=0.5)
     assert isinstance(d, np.ndarray) and d.shape == (3,)
-    d2, u = gq.distance_batch(p, n, 0.5, return_u=True)
+    d2, u = gq.distance_batch(p, n, mu=0.5, return_u=True)
     np.testing.assert_array_equal(d2, d)
     for k in range(3):
         g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
@@ -272,6 +273,6 @@ def test_names_are_parsed_in_any_case_by_the_core():
     g = cuboid(40.0, 40.0)
     assert g.distance("WM").d == g.distance("wm").d
     p, n = sphere_batch(2, 4)
-    np.testing.assert_array_equal(gq.distance_batch(p, n, 0.5, contact="PCWF"), gq.distance_batch(p, n, 0.5))
+    np.testing.assert_array_equal(gq.distance_batch(p, n, mu=0.5, contact="PCWF"), gq.distance_batch(p, n, mu=0.5))
     assert gq.Contact.sfce([0, 0, 1], [0, 0, -1], 0.3, 0.1).model == "sfce"
     assert gq.Contact.pcwf([1, 0], [-1, 0], 0.3).model == "pcwf"

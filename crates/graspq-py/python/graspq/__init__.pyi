@@ -326,14 +326,19 @@ class ContactForces:
     @property
     def solved(self) -> bool: ...
 
+# The array functions (distance_batch, min_friction_batch, robust_quality[_batch], score[_batch],
+# optimize_grasp) take the object and the contact arrays positionally and every option by keyword
+# (docs/design.md, "Arguments"); options passed positionally in their old order still work for one
+# release, with a DeprecationWarning.
 @overload
 def distance_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
-    mu: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
     criterion: _Criterion = "w1",
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
     cone_edges: Optional[int] = None,
@@ -347,16 +352,16 @@ def distance_batch(
 def distance_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
-    mu: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
     criterion: _Criterion = "w1",
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
     cone_edges: Optional[int] = None,
     threads: Optional[int] = None,
     tangents: Optional[_ArrayLike] = None,
-    *,
     return_u: Literal[True],
     tol: Optional[float] = None,
     threshold: Optional[float] = None,
@@ -365,10 +370,11 @@ def distance_batch(
 def distance_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
-    mu: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
     criterion: _Criterion = "w1",
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     torque_origin: Optional[_ArrayLike] = None,
     length_scale: Optional[float] = None,
     cone_edges: Optional[int] = None,
@@ -383,8 +389,9 @@ def distance_batch(
 def min_friction_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
+    *,
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     threads: Optional[int] = None,
 ) -> _NDArrayF: ...
 @final
@@ -408,10 +415,11 @@ class RobustQuality:
 def robust_quality(
     points: _ArrayLike,
     normals: _ArrayLike,
-    mu: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
     criterion: _Criterion = "w1",
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     position_sigma: float = 0.0,
     normal_sigma: float = 0.0,
     mu_sigma: float = 0.0,
@@ -426,10 +434,11 @@ def robust_quality(
 def robust_quality_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
-    mu: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
     criterion: _Criterion = "w1",
     contact: _ContactName = "pcwf",
-    mu_s: Optional[_ArrayLike] = None,
+    mu_s: Optional[_ArrayLike] = 0.0,
     position_sigma: float = 0.0,
     normal_sigma: float = 0.0,
     mu_sigma: float = 0.0,
@@ -667,6 +676,7 @@ def score(
     object: Union[Mesh, Primitive],
     points: _ArrayLike,
     normals: _ArrayLike,
+    *,
     contact: _ContactName = "pcwf",
     mu: float = 0.5,
     mu_s: float = 0.0,
@@ -679,6 +689,7 @@ def score_batch(
     object: Union[Mesh, Primitive],
     points: _ArrayLike,
     normals: _ArrayLike,
+    *,
     contact: _ContactName = "pcwf",
     mu: float = 0.5,
     mu_s: float = 0.0,
@@ -686,10 +697,12 @@ def score_batch(
     kt: float = 1.0,
     stiffness: bool = True,
     tol: Optional[float] = None,
+    threads: Optional[int] = None,
 ) -> ScoreBatch: ...
 def optimize_grasp(
     object: Union[Mesh, list[Primitive]],
     contact_types: Sequence[_ContactName],
+    *,
     initial: Optional[_ArrayLike] = None,
     bounds: Optional[_ArrayLike] = None,
     criterion: _SearchCriterion = "w1",
