@@ -9,6 +9,7 @@ use graspq_core::geometry::Polygon;
 use nalgebra::{Point2, Vector2};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
+use std::sync::Arc;
 
 /// The optimal fixture of a polygon: the best grasp over every admissible edge combination, and
 /// the per-combination table. When no combination admits a stable grasp, `found` is False, `q`
@@ -16,7 +17,24 @@ use pyo3::prelude::*;
 #[pyclass(module = "graspq", name = "FixtureResult", frozen)]
 struct PyFixture {
     inner: Fixture,
+    /// What it was computed from: it pickles as these (`crate::pickle`).
+    inputs: Arc<FixtureInputs>,
 }
+
+/// The arguments of an `optimal_fixture` call, checked: a result (and each of its rows) pickles
+/// as these and is recomputed when unpickled. The search is deterministic, so the copy equals
+/// the original bit for bit; unpickling costs the search again.
+#[derive(Debug, Clone, PartialEq)]
+struct FixtureInputs {
+    vertices: Vec<f64>,
+    fingers: usize,
+    k: Vec<f64>,
+    f_total: f64,
+    finger_radius: f64,
+}
+
+/// [`FixtureInputs`] in order, as pickled.
+type InputsState = (Vec<f64>, usize, Vec<f64>, f64, f64);
 
 impl PyFixture {
     /// `(fingers, 2)` rows of `of(finger)`; `(0, 2)` when nothing was found.
@@ -151,8 +169,11 @@ impl PyFixture {
     /// One `FixtureRow` per admissible edge combination, best first.
     #[getter]
     fn table(&self) -> Vec<PyFixtureRow> {
-        (self.inner.combinations.iter())
-            .map(|c| PyFixtureRow { inner: c.clone() })
+        (self.inner.combinations.iter().enumerate())
+            .map(|(i, c)| PyFixtureRow {
+                inner: c.clone(),
+                source: (self.inputs.clone(), i),
+            })
             .collect()
     }
 
@@ -185,6 +206,8 @@ impl PyFixture {
 #[pyclass(module = "graspq", name = "FixtureRow", frozen)]
 struct PyFixtureRow {
     inner: fx::Combination,
+    /// The fixture's inputs and this row's index in its table (what it pickles as).
+    source: (Arc<FixtureInputs>, usize),
 }
 
 /// The field names of `FixtureRow` (the keys of the dicts `table` returned before).
@@ -297,30 +320,114 @@ fn optimal_fixture(
     f_total: f64,
     finger_radius: f64,
 ) -> PyResult<PyFixture> {
-    let (n, _, v) = rows(vertices, "vertices", &[2])?;
-    let count = py(fx::FingerCount::from_count(fingers.count("fingers")?))?;
+    let (_, _, v) = rows(vertices, "vertices", &[2])?;
+    let inputs = FixtureInputs {
+        vertices: v,
+        fingers: fingers.count("fingers")?,
+        k: k.0,
+        f_total,
+        finger_radius,
+    };
+    Ok(PyFixture {
+        inner: solve(py_, &inputs)?,
+        inputs: Arc::new(inputs),
+    })
+}
+
+/// The optimal fixture of `inputs` (interruptible, the GIL released).
+fn solve(py_: Python<'_>, inputs: &FixtureInputs) -> PyResult<Fixture> {
+    let count = py(fx::FingerCount::from_count(inputs.fingers))?;
     // Before the polygon's O(n²) simplicity check.
     py(graspq_core::limits::check_fixture(
         "vertices",
         count.get(),
-        n,
+        inputs.vertices.len() / 2,
     ))?;
-    let polygon = py(Polygon::new(&points_of::<2>(&v)))?;
-    let stiffness = k.0;
+    let polygon = py(Polygon::new(&points_of::<2>(&inputs.vertices)))?;
     let options = fx::FixtureOptions {
-        stiffness,
-        f_total,
-        finger_radius,
+        stiffness: inputs.k.clone(),
+        f_total: inputs.f_total,
+        finger_radius: inputs.finger_radius,
         ..fx::FixtureOptions::new(count)
     };
-    let inner = py(interruptible(py_, |c| {
+    py(interruptible(py_, |c| {
         let options = fx::FixtureOptions {
             control: c.clone(),
             ..options
         };
         fx::optimal_fixture(&polygon, &options)
-    })?)?;
-    Ok(PyFixture { inner })
+    })?)
+}
+
+fn inputs_state(i: &FixtureInputs) -> InputsState {
+    (
+        i.vertices.clone(),
+        i.fingers,
+        i.k.clone(),
+        i.f_total,
+        i.finger_radius,
+    )
+}
+
+#[pymethods]
+impl PyFixture {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        crate::pickle::reduce(py_, "FixtureResult", inputs_state(&self.inputs))
+    }
+}
+
+#[pymethods]
+impl PyFixtureRow {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        let (inputs, index) = &self.source;
+        crate::pickle::reduce(py_, "FixtureRow", (inputs_state(inputs), *index))
+    }
+}
+
+/// The `FixtureResult` (state: its inputs) or `FixtureRow` (its fixture's inputs and index)
+/// of a pickled state, recomputed.
+pub(crate) fn from_state(
+    py_: Python<'_>,
+    name: &str,
+    state: &Bound<'_, PyAny>,
+) -> PyResult<Py<PyAny>> {
+    let of = |s: InputsState| FixtureInputs {
+        vertices: s.0,
+        fingers: s.1,
+        k: s.2,
+        f_total: s.3,
+        finger_radius: s.4,
+    };
+    if name == "FixtureRow" {
+        let (inputs, index): (InputsState, usize) = state.extract()?;
+        let inputs = Arc::new(of(inputs));
+        let fixture = solve(py_, &inputs)?;
+        let inner = fixture.combinations.get(index).cloned().ok_or_else(|| {
+            shape_error(
+                "pickled fixture row",
+                "an index within its table",
+                &[fixture.combinations.len()],
+            )
+        })?;
+        let row = PyFixtureRow {
+            inner,
+            source: (inputs, index),
+        };
+        return Ok(Py::new(py_, row)?.into_any());
+    }
+    let inputs = of(state.extract()?);
+    let inner = solve(py_, &inputs)?;
+    let fixture = PyFixture {
+        inner,
+        inputs: Arc::new(inputs),
+    };
+    Ok(Py::new(py_, fixture)?.into_any())
 }
 
 /// Adds the fixture functions and classes to the module.

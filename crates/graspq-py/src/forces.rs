@@ -187,3 +187,25 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyContactForces>()?;
     Ok(())
 }
+
+crate::pickle::picklable!(
+    PyRay,
+    "Ray",
+    t: f64,
+    forces: Vec<f64>,
+    dim: usize,
+    spins: Vec<f64>,
+    gap: f64,
+    solved: bool,
+);
+crate::pickle::picklable!(
+    PyContactForces,
+    "ContactForces",
+    feasible: bool,
+    value: f64,
+    forces: Vec<f64>,
+    dim: usize,
+    spins: Vec<f64>,
+    gap: f64,
+    solved: bool,
+);

@@ -295,3 +295,45 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robust_quality_batch, m)?)?;
     Ok(())
 }
+
+/// A `RobustQuality`'s fields in order.
+type RobustState = (f64, (f64, f64), f64, f64, [f64; 5], usize, Vec<f64>);
+
+#[pymethods]
+impl PyRobustQuality {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        let r = &self.inner;
+        let state: RobustState = (
+            r.p_force_closure,
+            r.p_interval,
+            r.mean,
+            r.std,
+            r.quantiles,
+            r.samples,
+            r.values.clone(),
+        );
+        crate::pickle::reduce(py_, "RobustQuality", state)
+    }
+}
+
+impl PyRobustQuality {
+    /// The statistics of a pickled state (`crate::pickle`).
+    pub(crate) fn from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (p_force_closure, p_interval, mean, std, quantiles, samples, values): RobustState =
+            state.extract()?;
+        Ok(PyRobustQuality {
+            inner: w::RobustQuality {
+                p_force_closure,
+                p_interval,
+                mean,
+                std,
+                quantiles,
+                samples,
+                values,
+            },
+        })
+    }
+}

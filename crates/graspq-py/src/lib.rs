@@ -14,6 +14,7 @@ mod forces;
 mod friction;
 mod legacy;
 mod mesh;
+mod pickle;
 mod primitive;
 mod run;
 mod score;
@@ -31,6 +32,7 @@ fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     forces::register(m)?;
     friction::register(m)?;
     mesh::register(m)?;
+    pickle::register(m)?;
     primitive::register(m)?;
     score::register(m)?;
     search::register(m)?;

@@ -1,7 +1,7 @@
 //! Bindings of `graspq_core::grasp_search::score`: every measure of one grasp on an object
 //! (`graspq.score` → `Score`) and of many grasps on all cores with the GIL released
 //! (`graspq.score_batch` → `ScoreBatch`).
-use crate::convert::{dense, rows, shape_error, vec1};
+use crate::convert::{Int, dense, opt_count, rows, shape_error, vec1};
 use crate::errors::py;
 use crate::legacy::deprecated_item;
 use crate::mesh::PyMesh;
@@ -238,9 +238,9 @@ fn score(
 /// Scores `B` grasps of `m` contacts on one object (`points`, `normals` of shape `(B, m, 3)`)
 /// on all cores with the GIL released (Ctrl-C interrupts): the measures of `score`, one `(B,)`
 /// array each (arguments as there). Errors name entries as passed: `normals[g, i]`,
-/// `grasp g: ...`.
+/// `grasp g: ...`. `threads` (None = all cores) sizes the pool, as in `distance_batch`.
 #[pyfunction]
-#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None))]
+#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None, threads=None))]
 #[allow(clippy::too_many_arguments)]
 fn score_batch(
     py_: Python<'_>,
@@ -254,7 +254,12 @@ fn score_batch(
     kt: f64,
     stiffness: bool,
     tol: Option<f64>,
+    threads: Option<Int>,
 ) -> PyResult<PyScoreBatch> {
+    let threads = opt_count(threads, "threads")?;
+    if let Some(t) = threads {
+        py(w::check_threads(t))?;
+    }
     let geo = geometry_of(object)?;
     let a = dense(points)?;
     let b = dense(normals)?;
@@ -276,7 +281,7 @@ fn score_batch(
                     .map_err(|e| e.in_grasp(g))
             })
             .collect::<graspq_core::Result<Vec<_>>>()?;
-        gs::score_batch_checked(&geo, &grasps, &opts, c)
+        w::on_threads(threads, || gs::score_batch_checked(&geo, &grasps, &opts, c))
     })?)?;
     Ok(PyScoreBatch {
         scores: scores.iter().map(PyScore::of).collect(),
@@ -291,4 +296,51 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(score, m)?)?;
     m.add_function(wrap_pyfunction!(score_batch, m)?)?;
     Ok(())
+}
+
+crate::pickle::picklable!(
+    PyScore,
+    "Score",
+    w1: f64,
+    wm: f64,
+    force_closure: bool,
+    w1_graspit: f64,
+    wm_graspit: f64,
+    q: Option<f64>,
+);
+
+/// A `Score`'s fields in order (the state of a `ScoreBatch` is a list of them).
+type ScoreState = (f64, f64, bool, f64, f64, Option<f64>);
+
+#[pymethods]
+impl PyScoreBatch {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        let scores: Vec<ScoreState> = (self.scores.iter())
+            .map(|s| (s.w1, s.wm, s.force_closure, s.w1_graspit, s.wm_graspit, s.q))
+            .collect();
+        crate::pickle::reduce(py_, "ScoreBatch", (scores, self.stiffness))
+    }
+}
+
+impl PyScoreBatch {
+    /// The batch of a pickled state (`crate::pickle`).
+    pub(crate) fn from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (scores, stiffness): (Vec<ScoreState>, bool) = state.extract()?;
+        let scores = (scores.into_iter())
+            .map(
+                |(w1, wm, force_closure, w1_graspit, wm_graspit, q)| PyScore {
+                    w1,
+                    wm,
+                    force_closure,
+                    w1_graspit,
+                    wm_graspit,
+                    q,
+                },
+            )
+            .collect();
+        Ok(PyScoreBatch { scores, stiffness })
+    }
 }

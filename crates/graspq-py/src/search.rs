@@ -382,3 +382,128 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize_grasp, m)?)?;
     Ok(())
 }
+
+/// A `Trial`'s fields in order.
+type TrialState = (Vec<f64>, f64, Vec<f64>, f64, usize, usize, usize, usize);
+
+fn trial_state(t: &gs::Trial) -> TrialState {
+    (
+        t.start.clone(),
+        t.start_value,
+        t.params.clone(),
+        t.value,
+        t.evaluations,
+        t.screened,
+        t.local_looks,
+        t.iterations,
+    )
+}
+
+fn trial_of(s: TrialState) -> gs::Trial {
+    let (start, start_value, params, value, evaluations, screened, local_looks, iterations) = s;
+    gs::Trial {
+        start,
+        start_value,
+        params,
+        value,
+        evaluations,
+        screened,
+        local_looks,
+        iterations,
+    }
+}
+
+#[pymethods]
+impl PyTrial {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        crate::pickle::reduce(py_, "Trial", trial_state(&self.inner))
+    }
+}
+
+impl PyTrial {
+    /// The trial of a pickled state (`crate::pickle`).
+    pub(crate) fn from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(PyTrial {
+            inner: trial_of(state.extract()?),
+        })
+    }
+}
+
+/// A `SearchResult`'s state: best, frames `(r, n, o, t)` (12 values each), trials, the
+/// contacts' models `(name, μ, μ_s)`, and the object searched on (pickled as itself).
+type SearchState<'py> = (
+    usize,
+    Vec<[f64; 12]>,
+    Vec<TrialState>,
+    Vec<(String, f64, f64)>,
+    Bound<'py, PyAny>,
+);
+
+#[pymethods]
+impl PySearchResult {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        let r = &self.inner;
+        let frames: Vec<[f64; 12]> = (r.frames.iter())
+            .map(|f| {
+                let mut a = [0.0; 12];
+                for (k, v) in [f.r.coords, f.n, f.o, f.t].iter().enumerate() {
+                    a[3 * k..3 * k + 3].copy_from_slice(v.as_slice());
+                }
+                a
+            })
+            .collect();
+        let models = (self.models.iter())
+            .map(|m| (crate::pickle::model_name(m).to_string(), m.mu(), m.mu_s()))
+            .collect();
+        let state: SearchState<'py> = (
+            r.best,
+            frames,
+            r.history.iter().map(trial_state).collect(),
+            models,
+            self.object.bind(py_).clone(),
+        );
+        crate::pickle::reduce(py_, "SearchResult", state)
+    }
+}
+
+impl PySearchResult {
+    /// The result of a pickled state (`crate::pickle`).
+    pub(crate) fn from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (best, frames, history, models, object): SearchState<'_> = state.extract()?;
+        let v =
+            |a: &[f64; 12], k: usize| nalgebra::Vector3::new(a[3 * k], a[3 * k + 1], a[3 * k + 2]);
+        let frames = (frames.iter())
+            .map(|a| graspq_core::mesh::ContactFrame {
+                r: nalgebra::Point3::from(v(a, 0)),
+                n: v(a, 1),
+                o: v(a, 2),
+                t: v(a, 3),
+            })
+            .collect();
+        let models = (models.into_iter())
+            .map(|(name, mu, mu_s)| crate::pickle::model_of(&name, mu, mu_s))
+            .collect::<PyResult<Vec<_>>>()?;
+        if best >= history.len() {
+            return Err(crate::convert::shape_error(
+                "pickled search result",
+                "a best trial within its history",
+                &[history.len()],
+            ));
+        }
+        Ok(PySearchResult {
+            inner: gs::SearchResult {
+                best,
+                frames,
+                history: history.into_iter().map(trial_of).collect(),
+            },
+            models,
+            object: object.unbind(),
+        })
+    }
+}

@@ -511,3 +511,101 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyDeflection>()?;
     Ok(())
 }
+
+crate::pickle::picklable!(
+    PyPrincipal,
+    "PrincipalStiffness",
+    dim: usize,
+    sigma: Vec<f64>,
+    sigma_directions: Vec<f64>,
+    mu: Vec<f64>,
+    omega: Vec<f64>,
+    v: Vec<f64>,
+    pitch: Vec<f64>,
+    axis_point: Vec<f64>,
+    semi_axes: [Vec<f64>; 4],
+);
+crate::pickle::picklable!(
+    PyDeflection,
+    "MaxDeflection",
+    value: f64,
+    vertex: usize,
+    wrench: Vec<f64>,
+    displacement: Vec<f64>,
+);
+
+/// A `StiffnessQuality`'s fields in order (`limiting` as its name).
+type QualityState = (
+    usize,
+    f64,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+    String,
+    Vec<usize>,
+);
+
+#[pymethods]
+impl PyQuality {
+    fn __reduce__<'py>(
+        &self,
+        py_: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        let state: QualityState = (
+            self.dim,
+            self.q,
+            self.sigma.clone(),
+            self.mu.clone(),
+            self.mu_eq.clone(),
+            self.rho_max.clone(),
+            self.pitch.clone(),
+            self.axis_point.clone(),
+            self.limiting.into(),
+            self.farthest_vertex.clone(),
+        );
+        crate::pickle::reduce(py_, "StiffnessQuality", state)
+    }
+}
+
+/// The `PrincipalStiffness`, `StiffnessQuality` or `MaxDeflection` of a pickled state.
+pub(crate) fn from_state(
+    py_: Python<'_>,
+    name: &str,
+    state: &Bound<'_, PyAny>,
+) -> PyResult<Py<PyAny>> {
+    Ok(match name {
+        "PrincipalStiffness" => Py::new(py_, PyPrincipal::from_state(state)?)?.into_any(),
+        "MaxDeflection" => Py::new(py_, PyDeflection::from_state(state)?)?.into_any(),
+        _ => {
+            let (dim, q, sigma, mu, mu_eq, rho_max, pitch, axis_point, limiting, farthest_vertex): QualityState =
+                state.extract()?;
+            let limiting = [st::Limiting::Translational, st::Limiting::Rotational]
+                .into_iter()
+                .map(|l| l.as_str())
+                .find(|l| *l == limiting)
+                .ok_or_else(|| {
+                    crate::errors::error(graspq_core::GraspqError::unknown_name(
+                        "limiting",
+                        &limiting,
+                        &["translational", "rotational"],
+                    ))
+                })?;
+            let quality = PyQuality {
+                dim,
+                q,
+                sigma,
+                mu,
+                mu_eq,
+                rho_max,
+                pitch,
+                axis_point,
+                limiting,
+                farthest_vertex,
+            };
+            Py::new(py_, quality)?.into_any()
+        }
+    })
+}

@@ -154,3 +154,13 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyTaskScale>()?;
     Ok(())
 }
+
+crate::pickle::picklable!(
+    PyTaskScale,
+    "TaskScale",
+    scale: f64,
+    bound: f64,
+    certified: bool,
+    direction: Option<Vec<f64>>,
+    index: Option<usize>,
+);

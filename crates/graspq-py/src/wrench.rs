@@ -10,7 +10,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
 #[derive(Clone)]
-enum AnyContact {
+pub(crate) enum AnyContact {
     Spatial(w::SpatialContact),
     Planar(w::PlanarContact),
 }
@@ -19,7 +19,7 @@ enum AnyContact {
 #[pyclass(frozen, name = "Contact", module = "graspq")]
 #[derive(Clone)]
 pub struct PyContact {
-    inner: AnyContact,
+    pub(crate) inner: AnyContact,
 }
 
 fn make(
@@ -587,3 +587,14 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(distance_batch, m)?)?;
     Ok(())
 }
+
+crate::pickle::picklable!(
+    PyDistance,
+    "Distance",
+    d: f64,
+    u: Vec<f64>,
+    force_closure: bool,
+    bound: f64,
+    certified: bool,
+    iterations: usize,
+);

@@ -329,6 +329,17 @@ pub fn distance_batch_with(
     Ok(out)
 }
 
+/// Runs `work` on the shared pool of `threads` threads ([`shared_pool`]), or on the current
+/// (global) pool when `threads` is `None` or the pool cannot be built. For callers whose own
+/// parallel loops (e.g. [`crate::grasp_search::score_batch_checked`]) take no thread count: a
+/// Dask worker with one thread must not run a pool of every core.
+pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> T {
+    match threads.and_then(shared_pool) {
+        Some(pool) => pool.install(work),
+        None => work(),
+    }
+}
+
 /// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
 /// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
 /// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
