@@ -25,6 +25,8 @@ GraspNet-1Billion-sized job (1.1e9 grasps) from them.
 
     pip install scipy   # next to the wheel and graspq[dataset]
     python benches/dataset_bench.py [--grasps 1700] [--rounds 3] [--subset 150] [--tol T]
+
+(benches/dataset_workers.py times 2 workers against 1 on a cluster without RAYON_NUM_THREADS.)
 """
 
 import argparse
@@ -110,12 +112,12 @@ def per_core_rates(objects, mu, tol, subset):
         count += len(p)
         timed("score_batch, every measure", lambda: gq.score_batch(mesh, p, n, mu=mu, tol=tol))
         timed("score_batch without q", lambda: gq.score_batch(mesh, p, n, mu=mu, tol=tol, stiffness=False))
-        timed("w1 alone (distance_batch)", lambda: gq.distance_batch(p, n, mu, criterion="w1", threads=1, tol=tol))
-        timed("wm alone (distance_batch)", lambda: gq.distance_batch(p, n, mu, criterion="wm", threads=1, tol=tol))
+        timed("w1 alone (distance_batch)", lambda: gq.distance_batch(p, n, mu=mu, criterion="w1", threads=1, tol=tol))
+        timed("wm alone (distance_batch)", lambda: gq.distance_batch(p, n, mu=mu, criterion="wm", threads=1, tol=tol))
         t = tangent_of(n)
         origin, scale = mesh.center_of_mass, mesh.max_radius
         d = timed("GraspIt! 8-edge epsilon, graspq", lambda: gq.distance_batch(
-            p, n, mu, criterion="w1", threads=1, tangents=t, cone_edges=8, torque_origin=origin,
+            p, n, mu=mu, criterion="w1", threads=1, tangents=t, cone_edges=8, torque_origin=origin,
             length_scale=scale, tol=1e-10))
         eps = timed("GraspIt! 8-edge epsilon, scipy qhull", lambda: np.array([
             qhull_epsilon(graspit_wrenches(p[g], n[g], t[g], mu, origin, scale)) for g in range(len(p))]))

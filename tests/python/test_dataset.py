@@ -324,8 +324,8 @@ def test_min_friction_is_a_built_in_column_when_asked_for(client, tmp_path):
     finite = np.flatnonzero(np.isfinite(ref) & (ref > 0))[:5]
     assert len(finite) > 0
     for g in finite:
-        hi = gq.distance_batch(p[g:g + 1], n[g:g + 1], ref[g] * (1 + 1e-4), threshold=0.0)
-        lo = gq.distance_batch(p[g:g + 1], n[g:g + 1], ref[g] * (1 - 1e-4), threshold=0.0)
+        hi = gq.distance_batch(p[g:g + 1], n[g:g + 1], mu=ref[g] * (1 + 1e-4), threshold=0.0)
+        lo = gq.distance_batch(p[g:g + 1], n[g:g + 1], mu=ref[g] * (1 - 1e-4), threshold=0.0)
         assert hi[0] < 0 <= lo[0], (g, ref[g], hi[0], lo[0])
 
 
@@ -442,3 +442,61 @@ def test_import_graspq_and_graspq_dataset_need_neither_dask_nor_pyarrow():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == str(sorted(BUILTIN + list(gd.OPTIONAL)))
+
+
+def _record_batch_threads():
+    """Run on each worker: wrap the batch functions the dataset layer calls, recording the
+    ``threads`` each call receives (in ``graspq._threads_seen``)."""
+    import graspq
+
+    seen = []
+    for name in ("score_batch", "min_friction_batch"):
+        original = getattr(graspq, name)
+
+        def recording(*args, _original=original, _name=name, **kwargs):
+            seen.append((_name, kwargs.get("threads", "not passed")))
+            return _original(*args, **kwargs)
+
+        setattr(graspq, name, recording)
+    graspq._threads_seen = seen
+
+
+def _threads_seen():
+    import graspq
+
+    return list(getattr(graspq, "_threads_seen", []))
+
+
+def _threads_option(object, points, normals, mu, options):
+    return {"threads_option": np.full(points.shape[0], -1 if options.threads is None else options.threads)}
+
+
+def test_a_users_own_cluster_gives_every_batch_call_the_workers_thread_count(tmp_path):
+    """Issue 23 item 13: a user's LocalCluster of 2 one-thread workers, without RAYON_NUM_THREADS:
+    every batch call inside a task gets threads=1 (a pool of every core per worker was 1.04x one
+    worker on 2 cores). The speed-up itself is not timed here (docs/dataset.md says how)."""
+    from graspq.dataset.workers import worker_threads
+
+    assert worker_threads() is None  # not in a worker: all cores
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                           silence_logs=40)
+    gd.register_measure({"threads_option": "int64"}, _threads_option)
+    try:
+        with Client(cluster) as c:
+            assert c.submit(worker_threads, pure=False).result() == 1
+            c.run(_record_batch_threads)
+            p, n = sampled("cuboid.obj", 24, 31)
+            manifest = write_dataset(tmp_path / "data", {"c": ("cuboid.obj", {"points": p, "normals": n})})
+            out = tmp_path / "out"
+            s = gd.score_dataset(manifest, out, client=c, measures=["w1", "min_friction", "threads_option"],
+                                 tol=TOL, chunk=6, progress=False)
+            assert s.ok
+            seen = [call for calls in c.run(_threads_seen).values() for call in calls]
+            # 4 chunks, each one score_batch and one min_friction_batch call, all with threads=1
+            assert sorted(seen) == [("min_friction_batch", 1)] * 4 + [("score_batch", 1)] * 4
+            assert object_rows(out, "c")["threads_option"].to_numpy().tolist() == [1] * 24
+            ref = gq.score_batch(gq.Mesh.load(OBJECTS / "cuboid.obj"), p, n, mu=0.5, tol=TOL)
+            assert np.array_equal(object_rows(out, "c")["w1"].to_numpy(), ref.w1)  # same values
+    finally:
+        measures._REGISTRY.pop("threads_option", None)
+        cluster.close()

@@ -9,6 +9,7 @@ the output layout, the exactly-once argument and the cost model.
 * :class:`DatasetSummary`, :class:`DatasetError` — what a run did, the errors table's rows;
 * :data:`BUILTIN` (the default columns), :data:`OPTIONAL` (``min_friction``, ``mu*``, when
   asked for), :func:`register_measure`, :class:`MeasureOptions` — a place for more measures;
+* :func:`worker_threads` — the Dask worker's thread count every batch call of a task uses;
 * ``python -m graspq.dataset MANIFEST OUT`` — the CLI; ``python -m graspq.dataset.generate``
   — a small example dataset.
 """
@@ -18,6 +19,7 @@ from .manifest import Manifest, ManifestError, ObjectEntry, load_manifest
 from .measures import BUILTIN, OPTIONAL, MeasureOptions, register_measure, registered
 from .run import default_chunk, local_cluster, score_dataset
 from .summary import DatasetError, DatasetSummary
+from .workers import worker_threads
 
 __all__ = [
     "ArraysError",
@@ -35,4 +37,5 @@ __all__ = [
     "register_measure",
     "registered",
     "score_dataset",
+    "worker_threads",
 ]

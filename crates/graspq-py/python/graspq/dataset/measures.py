@@ -64,6 +64,10 @@ class MeasureOptions:
     tol: Optional[float]
     tangents: Optional[npt.NDArray[np.float64]]
     columns: tuple[str, ...]
+    #: The thread count for the batch calls of this task: the Dask worker's own
+    #: (:func:`graspq.dataset.workers.worker_threads`), ``None`` outside a worker (all cores).
+    #: A registered measure that calls a graspq batch function should pass it as ``threads=``.
+    threads: Optional[int] = None
 
 
 MeasureFn = Callable[
@@ -119,6 +123,7 @@ def score_batch_columns(
             kt=options.kt,
             stiffness=stiffness,
             tol=options.tol,
+            threads=options.threads,
         )
         for c in want:
             out[c][rows] = getattr(s, c)
@@ -143,6 +148,7 @@ def min_friction_columns(
             normals,
             contact=options.contact,  # type: ignore[arg-type]
             mu_s=options.mu_s if soft else None,
+            threads=options.threads,
         )
     }
 

@@ -2,8 +2,8 @@
 
 It reads the object's mesh and arrays through the worker's cache (:mod:`.cache`: once per worker
 process), slices the chunk's rows, calls each measure function once on the whole chunk (the
-built-in one is the GIL-free, all-cores :func:`graspq.score_batch`), and writes the Parquet file
-with :func:`.chunks.write_atomic`. If a measure function raises on the chunk, the chunk is split
+built-in one is the GIL-free :func:`graspq.score_batch`, on the worker's own thread count:
+:mod:`.workers`), and writes the Parquet file with :func:`.chunks.write_atomic`. If a measure function raises on the chunk, the chunk is split
 in halves until the grasps that raise are alone: those get null values in that function's
 columns and an error entry; every other grasp gets its value. A task never raises for bad data:
 it returns a :class:`dict` saying what happened, so one object's problem cannot stop the run.
@@ -28,6 +28,7 @@ import graspq as gq
 from . import cache
 from .chunks import ERRORS_KEY, Chunk, read_complete, write_atomic
 from .measures import Column, MeasureFn, MeasureOptions
+from .workers import worker_threads
 
 __all__ = ["ChunkTask", "run_chunk"]
 
@@ -174,6 +175,7 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
         tol=task.tol,
         tangents=None,
         columns=(),
+        threads=worker_threads(),
     )
     values: dict[str, Any] = {}
     valid: dict[str, Any] = {}
