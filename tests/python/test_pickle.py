@@ -64,10 +64,11 @@ def fixture():
 # Instances of every class: class name -> a function returning some (the variants that store
 # different things: planar and spatial, invariant and classic frames, None fields).
 CASES = {
-    "Contact": lambda:
-    [gq.Contact.fpc([0, 0, 1], [0, 0, -1]), gq.Contact.pcwf([1, 0, 0], [-1, 0, 0], 0.3, tangent=[0, 1, 0]),
-     gq.Contact.sfcl([1, 2, 3], [0, 0, 1], 0.2, 0.01), gq.Contact.sfce([1, 2, 3], [0, 1, 0], 0.2, 0.01),
-     gq.Contact.pcwf([1.0, 0.5], [0.0, -1.0], 0.7), gq.Contact.fpc([1.0, 0.5], [-1.0, 0.0])],
+    "Contact": lambda: [
+        gq.Contact.fpc([0, 0, 1], [0, 0, -1]), gq.Contact.pcwf([1, 0, 0], [-1, 0, 0], 0.3, tangent=[0, 1, 0]),
+        gq.Contact.sfcl([1, 2, 3], [0, 0, 1], 0.2, 0.01), gq.Contact.sfce([1, 2, 3], [0, 1, 0], 0.2, 0.01),
+        gq.Contact.pcwf([1.0, 0.5], [0.0, -1.0], 0.7), gq.Contact.fpc([1.0, 0.5], [-1.0, 0.0]),
+    ],
     "Grasp": grasps,
     "Distance": lambda: [g.distance(criterion) for g in grasps() for criterion in ("w1", "wm")],
     "Ray": lambda: [grasps()[0].ray([0, 0, -1, 0, 0, 0.1]), grasps()[0].ray([0, 0, 1, 0, 0, 0], criterion="wm")],
