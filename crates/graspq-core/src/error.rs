@@ -7,8 +7,8 @@
 //!
 //! Every variant has a stable [`GraspqError::kind`] name; the Python bindings raise a
 //! `ValueError` subclass of that name carrying the same message, except `Io` (an `OSError`
-//! chosen by the error number: `FileNotFoundError`, `PermissionError`, ...) and `Interrupted`
-//! (`KeyboardInterrupt`). [`GraspqError::InGrasp`] is context, not a kind: it has the kind of
+//! chosen by the error number: `FileNotFoundError`, `PermissionError`, ...), `AllocationFailed`
+//! (`MemoryError`) and `Interrupted` (`KeyboardInterrupt`). [`GraspqError::InGrasp`] is context, not a kind: it has the kind of
 //! the error it wraps.
 
 /// Result alias used throughout graspq.
@@ -26,6 +26,18 @@ pub enum GraspqError {
         item: String,
         /// Flat index of the offending entry (row-major for matrices).
         index: usize,
+        /// The offending value.
+        value: f64,
+    },
+    /// A NaN or infinite entry of a matrix or a stack of vectors, at its index as the caller
+    /// wrote it: `K[3, 5]`, `vertices[5, 2]` (row, column, ...). Its kind is `NonFinite` (the
+    /// same Python class); [`GraspqError::at_shape`] turns a flat index into this.
+    #[error("{item}[{}] is not finite (got {value})", join_index(index))]
+    NonFiniteAt {
+        /// What the array is, e.g. `"K"`, `"vertices"`.
+        item: String,
+        /// The entry's index, one number per axis.
+        index: Vec<usize>,
         /// The offending value.
         value: f64,
     },
@@ -166,6 +178,20 @@ pub enum GraspqError {
         /// What the request would cost, e.g. `"1000000000 samples would need 48.0 GB"`.
         cost: String,
     },
+    /// A buffer whose size the caller chose (a batch's arrays, samples, a mesh) could not be
+    /// allocated: the request was refused by the allocator (or its size overflows), and nothing
+    /// was written. Python: `MemoryError` with this message ([`crate::alloc`]).
+    #[error("cannot allocate {} for {item} ({count} × {elem_bytes} B)", crate::limits::bytes(*bytes))]
+    AllocationFailed {
+        /// The buffer, e.g. `"points"`, `"distance_batch results"`, `"samples"`.
+        item: String,
+        /// Elements requested.
+        count: u128,
+        /// Bytes per element.
+        elem_bytes: usize,
+        /// Total bytes requested (`count · elem_bytes`, computed without overflow).
+        bytes: u128,
+    },
     /// The work was cancelled through its [`crate::control::Control`] (Python:
     /// `KeyboardInterrupt`; Ctrl-C).
     #[error("interrupted")]
@@ -181,6 +207,27 @@ pub enum GraspqError {
         /// The error of that grasp.
         source: Box<GraspqError>,
     },
+}
+
+/// `i, j, k` of a multi-dimensional index.
+fn join_index(index: &[usize]) -> String {
+    index
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The index of entry `flat` of a row-major array of `shape` (every axis nonempty), one number
+/// per axis.
+pub fn unravel(flat: usize, shape: &[usize]) -> Vec<usize> {
+    let mut index = vec![0; shape.len()];
+    let mut rest = flat;
+    for (axis, &len) in shape.iter().enumerate().rev() {
+        index[axis] = rest % len.max(1);
+        rest /= len.max(1);
+    }
+    index
 }
 
 /// `item[index]` of the variants whose message starts with it, else `None`.
@@ -211,7 +258,7 @@ impl GraspqError {
     /// Stable name of the variant; the Python exception class has this name plus `Error`.
     pub fn kind(&self) -> &'static str {
         match self {
-            GraspqError::NonFinite { .. } => "NonFinite",
+            GraspqError::NonFinite { .. } | GraspqError::NonFiniteAt { .. } => "NonFinite",
             GraspqError::Shape { .. } => "Shape",
             GraspqError::Empty { .. } => "Empty",
             GraspqError::NotSymmetric { .. } => "NotSymmetric",
@@ -224,6 +271,7 @@ impl GraspqError {
             GraspqError::Io { .. } => "Io",
             GraspqError::Parse { .. } => "Parse",
             GraspqError::ResourceLimit { .. } => "ResourceLimit",
+            GraspqError::AllocationFailed { .. } => "AllocationFailed",
             GraspqError::Interrupted => "Interrupted",
             GraspqError::InGrasp { source, .. } => source.kind(),
         }
@@ -244,6 +292,7 @@ impl GraspqError {
         "Io",
         "Parse",
         "ResourceLimit",
+        "AllocationFailed",
         "Interrupted",
     ];
 
@@ -279,6 +328,26 @@ impl GraspqError {
         }
     }
 
+    /// This error with the flat (row-major) index of a `NonFinite` entry of `item` expressed
+    /// as the caller indexed the array of `shape` ([`GraspqError::NonFiniteAt`]: `K[3, 5]`,
+    /// not `K[23]`); any other error, or a one-dimensional shape, is returned unchanged.
+    pub fn at_shape(self, item: &str, shape: &[usize]) -> GraspqError {
+        match self {
+            GraspqError::NonFinite {
+                item: ref it,
+                index,
+                value,
+            } if it == item && shape.len() >= 2 && shape.iter().product::<usize>() > index => {
+                GraspqError::NonFiniteAt {
+                    item: item.to_string(),
+                    index: unravel(index, shape),
+                    value,
+                }
+            }
+            e => e,
+        }
+    }
+
     /// This error as the error of grasp `grasp` of a batch ([`GraspqError::InGrasp`]).
     pub fn in_grasp(self, grasp: usize) -> GraspqError {
         GraspqError::InGrasp {
@@ -310,5 +379,25 @@ mod tests {
         assert_eq!(e.to_string(), "normals[4] is not finite (got NaN)");
         assert_eq!(e.kind(), "NonFinite");
         assert!(GraspqError::KINDS.contains(&e.kind()));
+    }
+
+    #[test]
+    fn a_flat_index_is_named_as_the_caller_indexed_the_array() {
+        let flat = |index| GraspqError::NonFinite {
+            item: "K".into(),
+            index,
+            value: f64::INFINITY,
+        };
+        let e = flat(23).at_shape("K", &[6, 6]);
+        assert_eq!(e.to_string(), "K[3, 5] is not finite (got inf)");
+        assert_eq!(e.kind(), "NonFinite");
+        assert_eq!(
+            flat(14).at_shape("K", &[2, 3, 4]).to_string(),
+            "K[1, 0, 2] is not finite (got inf)"
+        );
+        // another item, a vector, or an index outside the shape: unchanged
+        assert_eq!(flat(23).at_shape("T", &[6, 6]), flat(23));
+        assert_eq!(flat(23).at_shape("K", &[36]), flat(23));
+        assert_eq!(flat(40).at_shape("K", &[6, 6]), flat(40));
     }
 }

@@ -18,9 +18,11 @@
 //! * [`solve`] — the only module that talks to the conic solver (clarabel).
 //! * [`error`] — the one error type, [`GraspqError`].
 //! * [`limits`] — the largest requests accepted (checked before allocating).
+//! * [`alloc`] — fallible allocation of caller-sized buffers (`AllocationFailed`, never an abort).
 //! * [`control`] — cancellation and progress of long calls ([`control::Control`]).
 //!
 //! Planar and spatial problems are distinct types (`Planar*` / `Spatial*`), never a runtime flag.
+pub mod alloc;
 pub mod control;
 pub mod draw;
 pub mod error;

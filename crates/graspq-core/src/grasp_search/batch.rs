@@ -3,6 +3,7 @@
 use super::object::ObjectGeometry;
 use super::score::{GraspScore, ScoreOptions, score};
 use crate::Result;
+use crate::alloc;
 use crate::control::Control;
 use crate::wrench::SpatialContact;
 use rayon::prelude::*;
@@ -30,20 +31,17 @@ pub fn score_batch_checked(
     control: &Control,
 ) -> Result<Vec<GraspScore>> {
     control.begin(grasps.len() as u64);
-    let scores: Vec<Result<GraspScore>> = grasps
-        .par_iter()
-        .with_max_len(1)
-        .map(|contacts| {
-            control.check()?;
-            let s = score(object, contacts, opts);
-            control.step()?;
-            s
-        })
-        .collect();
+    let item = "score_batch results";
+    let scores = alloc::par_map(item, grasps.len(), |g| {
+        control.check()?;
+        let s = score(object, &grasps[g], opts);
+        control.step()?;
+        Ok(s)
+    })?;
     control.check()?;
-    scores
-        .into_iter()
-        .enumerate()
-        .map(|(g, s)| s.map_err(|e| e.in_grasp(g)))
-        .collect()
+    let mut out = alloc::with_capacity(item, scores.len())?;
+    for (g, s) in scores.into_iter().enumerate() {
+        out.push(s.map_err(|e| e.in_grasp(g))?);
+    }
+    Ok(out)
 }

@@ -67,7 +67,7 @@ impl Mesh {
         let (lo, hi) = self.bounds();
         let eps = 1e-9 * (hi - lo).norm();
         let mut rng = SeededRng::new(seed);
-        let mut out = Vec::with_capacity(n);
+        let mut out = crate::alloc::with_capacity("antipodal pairs", n)?;
         let mut attempts = 0usize;
         while out.len() < n && attempts < ANTIPODAL_ATTEMPTS_PER_PAIR * n {
             if attempts % 4096 == 0 {

@@ -56,21 +56,19 @@ impl Mesh {
         }
     }
 
-    /// Projects many points (flat index of a bad coordinate in errors: `3·point + axis`).
+    /// Projects many points (a bad coordinate is named `points[i, axis]` in errors).
     pub fn project_many(&self, points: &[Point3<f64>]) -> Result<Vec<SurfacePoint>> {
-        points
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                self.project(p).map_err(|e| match e {
-                    GraspqError::NonFinite { item, index, value } => GraspqError::NonFinite {
-                        item,
-                        index: 3 * i + index,
-                        value,
-                    },
-                    e => e,
-                })
-            })
-            .collect()
+        let mut out = crate::alloc::with_capacity("projections", points.len())?;
+        for (i, p) in points.iter().enumerate() {
+            out.push(self.project(p).map_err(|e| match e {
+                GraspqError::NonFinite { item, index, value } => GraspqError::NonFiniteAt {
+                    item,
+                    index: vec![i, index],
+                    value,
+                },
+                e => e,
+            })?);
+        }
+        Ok(out)
     }
 }

@@ -60,7 +60,7 @@ impl Mesh {
             let b = n as u128 * std::mem::size_of::<SurfacePoint>() as u128;
             format!("{n} samples would need {}", limits::bytes(b))
         })?;
-        let mut out = Vec::with_capacity(n);
+        let mut out = crate::alloc::with_capacity("samples", n)?;
         for (k, p) in self.sample_iter(seed).take(n).enumerate() {
             if k % (1 << 16) == 0 {
                 control.check()?;

@@ -7,6 +7,15 @@ use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::TriMesh;
 use std::sync::OnceLock;
 
+/// Bytes per face probed by [`Mesh::new`] before building: the edge list of the closedness
+/// check (48), the `u32` faces and parry's copy (24), normals and area table (32), parry's
+/// bounding-volume tree (about 80), rounded up.
+pub const MESH_BYTES_PER_FACE: usize = 192;
+
+/// Bytes per vertex probed by [`Mesh::new`]: parry's copy (24), the weld order and canonical
+/// index (8), the sort's keys (24), rounded up.
+pub const MESH_BYTES_PER_VERTEX: usize = 64;
+
 /// A closed, manifold, consistently oriented triangle mesh of a solid object.
 ///
 /// Faces are stored with outward orientation (counter-clockwise seen from outside; inward-wound
@@ -40,17 +49,28 @@ impl Mesh {
     /// A mesh from vertex positions and triangles (indices into `vertices`).
     ///
     /// Errors: [`GraspqError::Empty`] (fewer than 3 vertices or no faces),
-    /// [`GraspqError::NonFinite`] (a NaN/∞ coordinate, flat index `3·vertex + axis`),
+    /// [`GraspqError::NonFinite`] (a NaN/∞ coordinate, `vertices[vertex, axis]`),
     /// [`GraspqError::OutOfRange`] (a face index ≥ the vertex count, flat index `3·face + corner`),
     /// [`GraspqError::Degenerate`] (a zero-area triangle; an open, non-manifold or inconsistently
     /// oriented surface; zero enclosed volume).
+    ///
+    /// Memory: before building, about [`MESH_BYTES_PER_FACE`] per face and
+    /// [`MESH_BYTES_PER_VERTEX`] per vertex are probed fallibly (the peak of the checks, the
+    /// mesh's own arrays and parry's acceleration structure), so a mesh the system cannot hold
+    /// is [`GraspqError::AllocationFailed`] (`item = "mesh"`), not an abort.
     pub fn new(vertices: Vec<Point3<f64>>, faces: Vec<[usize; 3]>) -> Result<Mesh> {
+        crate::alloc::probe::<u8>(
+            "mesh",
+            faces.len() as u128 * MESH_BYTES_PER_FACE as u128
+                + vertices.len() as u128 * MESH_BYTES_PER_VERTEX as u128,
+        )?;
         let weld = check_arrays(&vertices, &faces)?;
         check_closed(&faces, &weld)?;
-        let mut faces32: Vec<[u32; 3]> = faces
-            .iter()
-            .map(|f| [f[0] as u32, f[1] as u32, f[2] as u32])
-            .collect();
+        let mut faces32: Vec<[u32; 3]> = crate::alloc::collect(
+            "faces",
+            faces.len(),
+            faces.iter().map(|f| [f[0] as u32, f[1] as u32, f[2] as u32]),
+        )?;
         let (volume, _) = volume_and_centroid(&vertices, &faces32);
         let (lo, hi) = super::validate::bounds(&vertices);
         let scale = (hi - lo).norm();
@@ -66,8 +86,8 @@ impl Mesh {
             }
         }
         let mass = MassProperties::of(&vertices, &faces32);
-        let mut normals = Vec::with_capacity(faces32.len());
-        let mut area_cdf = Vec::with_capacity(faces32.len());
+        let mut normals = crate::alloc::with_capacity("face normals", faces32.len())?;
+        let mut area_cdf = crate::alloc::with_capacity("face areas", faces32.len())?;
         let mut acc = 0.0;
         for f in &faces32 {
             let (a, b, c) = (
@@ -115,11 +135,14 @@ impl Mesh {
                 got: format!("({},)", faces.len()),
             });
         }
-        let v = vertices
-            .chunks_exact(3)
-            .map(|c| Point3::new(c[0], c[1], c[2]))
-            .collect();
-        let mut f = Vec::with_capacity(faces.len() / 3);
+        let v = crate::alloc::collect(
+            "vertices",
+            vertices.len() / 3,
+            vertices
+                .chunks_exact(3)
+                .map(|c| Point3::new(c[0], c[1], c[2])),
+        )?;
+        let mut f = crate::alloc::with_capacity("faces", faces.len() / 3)?;
         for (i, c) in faces.chunks_exact(3).enumerate() {
             let mut tri = [0usize; 3];
             for k in 0..3 {

@@ -9,6 +9,7 @@ use super::distance::DistanceOptions;
 use super::grasp_matrix::{PlanarGrasp, SpatialGrasp, TorqueFrame};
 use super::names::ContactKind;
 use super::support::Cone;
+use crate::alloc;
 use crate::control::Control;
 use crate::error::{GraspqError, Result};
 use crate::limits;
@@ -184,12 +185,9 @@ pub(crate) fn batch_builder<'s>(
             got: format!("(B, m, {dim})"),
         });
     }
-    if m == 0 {
-        return Err(GraspqError::Empty {
-            item: "contacts".into(),
-            min: 1,
-        });
-    }
+    // Every grasp of the batch has `m` contacts: checked once for all of them.
+    let invariant = spec.torque_origin.is_none() && spec.length_scale.is_none();
+    super::check_contact_count(m, invariant)?;
     if let Some(t) = threads {
         check_threads(t)?;
     }
@@ -280,26 +278,36 @@ pub fn distance_batch_with(
     let b = spec.grasps;
     let wdim = if spec.dim == 3 { 6 } else { 3 };
     let build = batch_builder(spec, threads)?;
-    let one = |g: usize| -> Result<(f64, Vec<f64>, bool)> {
+    let one = |g: usize| -> Result<(f64, [f64; 6], bool)> {
         control.step()?;
         let grasp = build(g).map_err(|e| e.in_grasp(g))?;
+        let mut u = [0.0; 6];
         Ok(match grasp {
             Built::Spatial(s) => {
                 let r = s.distance_with(spec.criterion, &spec.options);
-                (r.d, r.u.as_slice().to_vec(), r.force_closure)
+                u.copy_from_slice(r.u.as_slice());
+                (r.d, u, r.force_closure)
             }
             Built::Planar(p) => {
                 let r = p.distance_with(spec.criterion, &spec.options);
-                (r.d, r.u.as_slice().to_vec(), r.force_closure)
+                u[..3].copy_from_slice(r.u.as_slice());
+                (r.d, u, r.force_closure)
             }
         })
+    };
+    // Every buffer sized by `b` is reserved before any work, fallibly ([`crate::alloc`]).
+    let mut out = BatchResult {
+        d: alloc::with_capacity("distance_batch d", b)?,
+        u: alloc::with_capacity("distance_batch u", alloc::product::<f64>("distance_batch u", b, wdim)?)?,
+        force_closure: alloc::with_capacity("distance_batch force_closure", b)?,
+        wrench_dim: wdim,
     };
     // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take many times
     // the median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread
     // idle.
     // Building a grasp is cheap next to its distance, so the first bad grasp is found by a
     // pass of builds alone, and the error reported does not depend on the thread schedule.
-    let run = || -> Result<Vec<(f64, Vec<f64>, bool)>> {
+    let run = || -> Result<Vec<(f64, [f64; 6], bool)>> {
         if let Some(e) = (0..b)
             .into_par_iter()
             .find_map_first(|g| build(g).err().map(|e| e.in_grasp(g)))
@@ -307,23 +315,15 @@ pub fn distance_batch_with(
             return Err(e);
         }
         control.begin(b as u64);
-        (0..b)
-            .into_par_iter()
-            .with_max_len(1)
-            .map(one)
-            .collect::<Result<Vec<_>>>()
+        alloc::par_map("distance_batch rows", b, one)
     };
     let rows = match threads.and_then(shared_pool) {
         Some(pool) => pool.install(run)?,
         None => run()?,
     };
-    let mut out = BatchResult {
-        wrench_dim: wdim,
-        ..Default::default()
-    };
     for (d, u, fc) in rows {
         out.d.push(d);
-        out.u.extend(u);
+        out.u.extend_from_slice(&u[..wdim]);
         out.force_closure.push(fc);
     }
     Ok(out)

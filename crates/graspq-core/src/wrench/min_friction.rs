@@ -632,7 +632,7 @@ pub fn min_friction_batch_with(
             return Err(e);
         }
         control.begin(b as u64);
-        (0..b).into_par_iter().with_max_len(1).map(one).collect()
+        crate::alloc::par_map("min_friction_batch results", b, one)
     };
     match threads.and_then(shared_pool) {
         Some(pool) => pool.install(run),
