@@ -52,9 +52,9 @@ fn non_finite_vertex() {
     let e = Polygon::from_rows(&[[0.0, 0.0], [1.0, f64::INFINITY], [0.0, 1.0]]).unwrap_err();
     assert_eq!(
         e,
-        GraspqError::NonFinite {
+        GraspqError::NonFiniteAt {
             item: "vertices".into(),
-            index: 3,
+            index: vec![1, 1],
             value: f64::INFINITY
         }
     );

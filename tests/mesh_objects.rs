@@ -389,7 +389,7 @@ fn bad_meshes_get_clear_errors() {
     let mut nan = v.clone();
     nan[2].y = f64::NAN;
     let e = Mesh::new(nan, f.clone()).unwrap_err();
-    assert_eq!(e.to_string(), "vertices[7] is not finite (got NaN)");
+    assert_eq!(e.to_string(), "vertices[2, 1] is not finite (got NaN)");
 
     let mut oor = f.clone();
     oor[3][1] = 9;

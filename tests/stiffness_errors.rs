@@ -15,13 +15,14 @@ fn non_finite_entry_is_named() {
     let e = PlanarStiffness::new(m).unwrap_err();
     assert_eq!(
         e,
-        GraspqError::NonFinite {
+        GraspqError::NonFiniteAt {
             item: "K".into(),
-            index: 5,
+            index: vec![1, 2],
             value: f64::INFINITY
         }
     );
-    assert_eq!(e.to_string(), "K[5] is not finite (got inf)");
+    assert_eq!(e.to_string(), "K[1, 2] is not finite (got inf)");
+    assert_eq!(e.kind(), "NonFinite");
 }
 
 #[test]

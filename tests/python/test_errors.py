@@ -31,7 +31,7 @@ def bad_obj(tmp: Path) -> None:
 
 E = [0.0, 0.0, 1.0]
 TRIGGERS: dict[str, tuple[Callable[[Path], object], str]] = {
-    "NonFinite": (lambda t: gq.Contact.pcwf([NAN, 0, 0], E, 0.5), "points[0] is not finite"),
+    "NonFinite": (lambda t: gq.Contact.pcwf([NAN, 0, 0], E, 0.5), "p[0] is not finite"),
     "Shape": (lambda t: gq.Contact.pcwf([0, 0, 0, 0], [0, 0, 1, 0], 0.5), "p has shape (4,)"),
     "Empty": (lambda t: gq.Grasp([]), "contacts is empty"),
     "NotSymmetric": (

@@ -113,7 +113,7 @@ def test_svg_is_well_formed():
         (dict(vertices=[[0, 0], [1, 0], [1, 1], [1, 0]]), gq.DegenerateError, "coincide"),
         (dict(vertices=[[0, 0], [1, 1], [2, 2]]), gq.DegenerateError, "collinear"),
         (dict(vertices=[[0, 0], [2, 2], [2, 0], [0, 2]]), gq.DegenerateError, "not simple"),
-        (dict(vertices=[[0, 0], [1, np.nan], [0, 1]]), gq.NonFiniteError, "vertices[3]"),
+        (dict(vertices=[[0, 0], [1, np.nan], [0, 1]]), gq.NonFiniteError, "vertices[1, 1] is not finite"),
         (dict(vertices=QUAD, finger_radius=-1.0), gq.OutOfRangeError, "finger_radius"),
         (dict(vertices=QUAD, k=0.0), gq.OutOfRangeError, "k[0] must be > 0"),
         (dict(vertices=QUAD, k=[1.0, 1.0, -1.0, 1.0]), gq.OutOfRangeError, "k[2]"),

@@ -178,7 +178,7 @@ def test_bad_meshes_raise_clear_errors():
         gq.Mesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
     bad = v.copy()
     bad[2, 1] = np.nan
-    with pytest.raises(gq.NonFiniteError, match=r"vertices\[7\]"):
+    with pytest.raises(gq.NonFiniteError, match=r"^vertices\[2, 1\] is not finite \(got NaN\)$"):
         gq.Mesh(bad, f)
     oor = f.copy()
     oor[3, 1] = 9

@@ -148,7 +148,7 @@ V_GOOD = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]])
 def test_error_non_finite():
     K = K_GOOD.copy()
     K[0, 1] = np.nan
-    with pytest.raises(gq.NonFiniteError, match=r"K\[1\]"):
+    with pytest.raises(gq.NonFiniteError, match=r"^K\[0, 1\] is not finite \(got NaN\)$"):
         gq.stiffness_quality(K, V_GOOD)
 
 

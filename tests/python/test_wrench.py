@@ -137,7 +137,7 @@ def test_planar_and_soft_fingers_and_classic_metrics():
 @pytest.mark.parametrize(
     "call, error, message",
     [
-        (lambda: gq.Contact.pcwf([math.nan, 0, 0], [0, 0, 1], 0.5), gq.NonFiniteError, "points[0] is not finite (got NaN)"),
+        (lambda: gq.Contact.pcwf([math.nan, 0, 0], [0, 0, 1], 0.5), gq.NonFiniteError, "p[0] is not finite (got NaN)"),
         (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 0], 0.5), gq.NotUnitError, "normals[0] has norm 0"),
         (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 2], 0.5), gq.NotUnitError, "normals[0] has norm 2"),
         (lambda: gq.Contact.pcwf([0, 0, 0], [0, 0, 1], -0.5), gq.OutOfRangeError, "mu[0] must be >= 0 (got -0.5)"),
@@ -152,7 +152,7 @@ def test_planar_and_soft_fingers_and_classic_metrics():
             gq.DegenerateError,
             "contacts is degenerate",
         ),
-        (lambda: gq.Grasp([]), gq.EmptyError, "contacts is empty: at least 1 needed"),
+        (lambda: gq.Grasp([]), gq.EmptyError, "contacts is empty: at least 2 needed"),
         (lambda: cuboid(0, 0).distance("w3"), gq.UnknownNameError, 'criterion "w3" is not known'),
         (lambda: gq.Contact.sfcl([0, 0], [0, 1], 0.5, 0.1), gq.UnknownNameError, "planar grasps have no soft fingers"),
         (

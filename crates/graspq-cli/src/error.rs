@@ -130,6 +130,7 @@ impl<T> Context<T> for graspq_core::Result<T> {
 fn item_of(e: &GraspqError) -> Option<&str> {
     match e {
         GraspqError::NonFinite { item, .. }
+        | GraspqError::NonFiniteAt { item, .. }
         | GraspqError::Shape { item, .. }
         | GraspqError::Empty { item, .. }
         | GraspqError::OutOfRange { item, .. }

@@ -38,13 +38,35 @@ fn shape_str(shape: &[usize]) -> String {
     }
 }
 
-/// Reads any array-like (numpy array, nested lists, scalars) as `f64`.
-pub fn dense(obj: &Bound<'_, PyAny>) -> PyResult<Dense> {
+/// Reads any array-like (numpy array, nested lists, scalars) as `f64`, the argument `item`.
+/// The copy is reserved fallibly: an array too large to copy (e.g. a broadcast view of 10¹²
+/// grasps, which numpy holds in a few bytes) raises `MemoryError` naming `item`, before any
+/// entry is read.
+pub fn dense(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<Dense> {
     let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract()?;
     let view = arr.as_array();
-    Ok(Dense {
-        shape: view.shape().to_vec(),
-        data: view.iter().copied().collect(),
+    let shape = view.shape().to_vec();
+    let count = shape
+        .iter()
+        .try_fold(1usize, |n, &k| n.checked_mul(k))
+        .ok_or_else(|| {
+            let total = shape.iter().fold(1u128, |n, &k| n.saturating_mul(k as u128));
+            error(graspq_core::alloc::failed::<f64>(item, total))
+        })?;
+    let data = graspq_core::alloc::collect(item, count, view.iter().copied()).map_err(error)?;
+    Ok(Dense { shape, data })
+}
+
+/// `count` bytes of `T` for a numpy result `item`, overflow-checked: `MemoryError` naming the
+/// result when the size does not fit (numpy's own refusal is a `MemoryError` too).
+pub fn result_len<T>(item: &str, dims: &[usize]) -> PyResult<usize> {
+    let n = dims
+        .iter()
+        .try_fold(1usize, |n, &k| n.checked_mul(k))
+        .filter(|n| n.checked_mul(std::mem::size_of::<T>()).is_some_and(|b| b <= isize::MAX as usize));
+    n.ok_or_else(|| {
+        let total = dims.iter().fold(1u128, |n, &k| n.saturating_mul(k as u128));
+        error(graspq_core::alloc::failed::<T>(item, total))
     })
 }
 
@@ -63,7 +85,7 @@ pub fn rows(
     item: &str,
     dims: &[usize],
 ) -> PyResult<(usize, usize, Vec<f64>)> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     let expected = dims
         .iter()
         .map(|d| format!("(n, {d})"))
@@ -77,7 +99,7 @@ pub fn rows(
 
 /// Reads a square matrix whose size is one of `sizes`; returns `(n, row-major data)`.
 pub fn square(obj: &Bound<'_, PyAny>, item: &str, sizes: &[usize]) -> PyResult<(usize, Vec<f64>)> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     let ok = a.shape.len() == 2 && a.shape[0] == a.shape[1] && sizes.contains(&a.shape[0]);
     if !ok {
         let expected = sizes
@@ -92,7 +114,7 @@ pub fn square(obj: &Bound<'_, PyAny>, item: &str, sizes: &[usize]) -> PyResult<(
 
 /// Reads a vector of length `len` (or, with `len == None`, any length).
 pub fn vector(obj: &Bound<'_, PyAny>, item: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     match (a.shape.as_slice(), len) {
         ([n], Some(l)) if *n == l => Ok(a.data),
         ([_], None) => Ok(a.data),
@@ -123,7 +145,7 @@ pub fn vectors_of<const D: usize>(data: &[f64]) -> Vec<SVector<f64, D>> {
 
 /// Reads a scalar or an `(n,)` array and broadcasts it to length `n`.
 pub fn scalar_or_vector(obj: &Bound<'_, PyAny>, item: &str, n: usize) -> PyResult<Vec<f64>> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     match a.shape.as_slice() {
         [] => Ok(vec![a.data[0]; n]),
         [m] if *m == n => Ok(a.data),
@@ -167,6 +189,20 @@ pub fn stack<'py, const D: usize>(
 ) -> Bound<'py, PyArray2<f64>> {
     let data = flat(v);
     matrix(py, data.len() / D, D, data)
+}
+
+/// [`stack`] of `n` vectors for the result `item`, its buffer reserved fallibly (`MemoryError`
+/// naming `item` when it cannot be).
+pub fn try_stack<'py, const D: usize>(
+    py: Python<'py>,
+    item: &str,
+    n: usize,
+    v: impl IntoIterator<Item = SVector<f64, D>>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let len = result_len::<f64>(item, &[n, D])?;
+    let data = graspq_core::alloc::collect(item, len, v.into_iter().flat_map(<[f64; D]>::from))
+        .map_err(error)?;
+    Ok(matrix(py, data.len() / D, D, data))
 }
 
 /// A C-ordered numpy copy of a (column-major) nalgebra matrix.
@@ -225,15 +261,10 @@ impl From<i64> for Int {
 }
 
 impl Int {
-    fn value(self, item: &str) -> PyResult<i128> {
+    fn value(self, item: &str, min: usize) -> PyResult<i128> {
         match self {
             Int::Value(v) => Ok(v),
-            Int::Huge(f) if f < 0.0 => Err(error(GraspqError::OutOfRange {
-                item: item.into(),
-                index: 0,
-                requirement: ">= 0".into(),
-                value: f,
-            })),
+            Int::Huge(f) if f < 0.0 => Err(below(item, min, f)),
             Int::Huge(f) => Err(error(GraspqError::OutOfRange {
                 item: item.into(),
                 index: 0,
@@ -248,14 +279,16 @@ impl Int {
 
     /// A count (`>= 0`; the core checks its limit and names it).
     pub fn count(self, item: &str) -> PyResult<usize> {
-        let v = self.value(item)?;
+        self.count_min(item, 0)
+    }
+
+    /// A count whose smallest accepted value is `min` (`cone_edges` 3, `threads` 1): a
+    /// negative value is refused with that bound, not `>= 0`; `0 .. min` is left to the core's
+    /// own check, which states the same bound.
+    pub fn count_min(self, item: &str, min: usize) -> PyResult<usize> {
+        let v = self.value(item, min)?;
         if v < 0 {
-            return Err(error(GraspqError::OutOfRange {
-                item: item.into(),
-                index: 0,
-                requirement: ">= 0".into(),
-                value: v as f64,
-            }));
+            return Err(below(item, min, v as f64));
         }
         usize::try_from(v).map_err(|_| {
             error(GraspqError::OutOfRange {
@@ -274,22 +307,33 @@ impl Int {
     }
 }
 
-/// An optional count argument.
-pub fn opt_count(v: Option<Int>, item: &str) -> PyResult<Option<usize>> {
-    v.map(|v| v.count(item)).transpose()
+/// `item` below its smallest accepted value `min`.
+fn below(item: &str, min: usize, value: f64) -> PyErr {
+    error(GraspqError::OutOfRange {
+        item: item.into(),
+        index: 0,
+        requirement: format!(">= {min}"),
+        value,
+    })
+}
+
+/// An optional count argument whose smallest accepted value is `min` ([`Int::count_min`]).
+pub fn opt_count(v: Option<Int>, item: &str, min: usize) -> PyResult<Option<usize>> {
+    v.map(|v| v.count_min(item, min)).transpose()
 }
 
 /// Integer indices (e.g. mesh faces) from any array-like: every entry must be a whole number
 /// (`1.5` is an error naming its flat index, never truncated), `>= 0` and finite.
 pub fn indices(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<Dense> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     for (i, &x) in a.data.iter().enumerate() {
         if !x.is_finite() {
-            return Err(error(GraspqError::NonFinite {
+            let e = GraspqError::NonFinite {
                 item: item.into(),
                 index: i,
                 value: x,
-            }));
+            };
+            return Err(error(e.at_shape(item, &a.shape)));
         }
         if x.fract() != 0.0 || x < 0.0 || x > i64::MAX as f64 {
             return Err(error(GraspqError::OutOfRange {

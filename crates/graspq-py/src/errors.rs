@@ -1,12 +1,13 @@
 //! Core errors as Python exceptions: `GraspqError(ValueError)` and one subclass per
 //! [`graspq_core::GraspqError::kind`], each carrying the core's message verbatim, except two
 //! kinds that Python has its own classes for: `Io` is an `OSError` built from the error number,
-//! message and path (so `FileNotFoundError`, `PermissionError`, ... with `.filename`), and
-//! `Interrupted` is `KeyboardInterrupt`. Every core error reaches Python through [`py`]
+//! message and path (so `FileNotFoundError`, `PermissionError`, ... with `.filename`),
+//! `AllocationFailed` is `MemoryError` (a buffer the caller sized could not be allocated; not an
+//! input error, so not a `ValueError`), and `Interrupted` is `KeyboardInterrupt`. Every core error reaches Python through [`py`]
 //! (results) or [`error`] (an error the bindings raise). `graspq.ERROR_CLASSES` maps every kind
 //! to its class.
 use graspq_core::GraspqError as CoreError;
-use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyMemoryError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -28,8 +29,12 @@ fn builtin(e: &CoreError) -> Option<PyErr> {
         } => Some(PyOSError::new_err((*n, message.clone(), path.clone()))),
         CoreError::Io { .. } => Some(PyOSError::new_err(e.to_string())),
         CoreError::Interrupted => Some(PyKeyboardInterrupt::new_err(e.to_string())),
+        CoreError::AllocationFailed { .. } => Some(PyMemoryError::new_err(e.to_string())),
         CoreError::InGrasp { source, .. } if source.kind() == "Interrupted" => {
             Some(PyKeyboardInterrupt::new_err(source.to_string()))
+        }
+        CoreError::InGrasp { source, .. } if source.kind() == "AllocationFailed" => {
+            Some(PyMemoryError::new_err(e.to_string()))
         }
         _ => None,
     }
@@ -59,12 +64,13 @@ macro_rules! kinds {
             $( classes.set_item(stringify!($kind), py.get_type::<$class>())?; )*
             classes.set_item("Io", py.get_type::<PyOSError>())?;
             classes.set_item("Interrupted", py.get_type::<PyKeyboardInterrupt>())?;
+            classes.set_item("AllocationFailed", py.get_type::<PyMemoryError>())?;
             m.add("ERROR_CLASSES", classes)?;
             Ok(())
         }
 
         #[cfg(test)]
-        const CLASSES: &[&str] = &[$(stringify!($kind)),*, "Io", "Interrupted"];
+        const CLASSES: &[&str] = &[$(stringify!($kind)),*, "Io", "Interrupted", "AllocationFailed"];
     };
 }
 

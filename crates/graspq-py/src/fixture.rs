@@ -275,7 +275,7 @@ impl<'a, 'py> FromPyObject<'a, 'py> for EdgeStiffness {
     type Error = PyErr;
 
     fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        let a = dense(&obj.to_owned())?;
+        let a = dense(&obj.to_owned(), "k")?;
         match a.shape.as_slice() {
             [] | [_] => Ok(EdgeStiffness(a.data)),
             s => Err(shape_error("k", "a scalar or (n,)", s)),

@@ -1,12 +1,14 @@
 //! Bindings of the minimal friction `μ*` (`wrench::min_friction`) and the robust quality
 //! (`wrench::robust_quality`): `Grasp.min_friction()`, `min_friction_batch`, `robust_quality`,
 //! `robust_quality_batch` and the `RobustQuality` result.
-use crate::convert::{Int, dense, opt_count, vec1};
+use crate::convert::{Int, opt_count, vec1};
 use crate::errors::py;
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
-use crate::wrench::{AnyGrasp, PyGrasp, mu_s_values, opts, point_arrays, torque_origin_of};
+use crate::wrench::{
+    AnyGrasp, PyGrasp, coefficients, mu_s_values, opts, point_arrays, torque_origin_of,
+};
 use graspq_core::mesh::Projection;
 use graspq_core::wrench as w;
 use numpy::PyArray1;
@@ -52,7 +54,7 @@ fn min_friction_batch<'py>(
     threads: Option<Int>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (b, m, dim, p, n) = point_arrays(points, normals, false)?;
-    let mu_s = mu_s_values(mu_s)?;
+    let mu_s = mu_s_values(mu_s, b, m, false)?;
     let spec = w::FrictionBatchSpec {
         dim,
         grasps: b,
@@ -63,7 +65,7 @@ fn min_friction_batch<'py>(
         contact: py(contact.parse())?,
         mu_s: &mu_s,
     };
-    let threads = opt_count(threads, "threads")?;
+    let threads = opt_count(threads, "threads", 1)?;
     let r = py(interruptible(py_, |c| {
         w::min_friction_batch_with(&spec, threads, c)
     })?)?;
@@ -148,8 +150,8 @@ fn robust<'py>(
     threads: Option<Int>,
 ) -> PyResult<Vec<w::RobustQuality>> {
     let (b, m, dim, p, n) = point_arrays(points, normals, single)?;
-    let mu = dense(mu)?.data;
-    let mu_s = mu_s_values(mu_s)?;
+    let mu = coefficients(mu, "mu", b, m, single)?;
+    let mu_s = mu_s_values(mu_s, b, m, single)?;
     let origin = torque_origin_of(torque_origin, dim)?;
     let spec = w::BatchSpec {
         dim,
@@ -166,7 +168,7 @@ fn robust<'py>(
         criterion: py(criterion.parse())?,
         options: opts(None, tol)?,
     };
-    let threads = opt_count(threads, "threads")?;
+    let threads = opt_count(threads, "threads", 1)?;
     let object: Option<&dyn Projection> = match &object {
         Some(RobustObject::Mesh(m)) => Some(&m.inner),
         Some(RobustObject::Primitive(p)) => Some(&p.inner),
@@ -188,7 +190,7 @@ fn noise_of(
         position_sigma,
         normal_sigma,
         mu_sigma,
-        samples: samples.count("samples")?,
+        samples: samples.count_min("samples", 1)?,
         seed: seed.seed("seed")?,
     })
 }

@@ -1,7 +1,7 @@
 //! Bindings of `graspq_core::mesh`'s triangle meshes: `graspq.Mesh` from files or
 //! trimesh-style arrays, its mass properties, surface sampling, projection and ray casting.
 use crate::convert::{
-    Int, array, flat, indices, matrix, points_of, rows, shape_error, stack, vec1,
+    Int, array, flat, indices, matrix, points_of, rows, shape_error, stack, try_stack, vec1,
 };
 use crate::errors::py;
 use crate::run::interruptible;
@@ -20,11 +20,11 @@ pub(crate) fn point3(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<nalgebra::P
 }
 
 /// Surface points as `(points (n, 3), inward normals (n, 3))`.
-fn surface_arrays<'py>(py_: Python<'py>, s: &[gm::SurfacePoint]) -> Pair2<'py> {
-    (
-        stack(py_, s.iter().map(|x| x.point.coords)),
-        stack(py_, s.iter().map(|x| x.normal)),
-    )
+fn surface_arrays<'py>(py_: Python<'py>, s: &[gm::SurfacePoint]) -> PyResult<Pair2<'py>> {
+    Ok((
+        try_stack(py_, "points", s.len(), s.iter().map(|x| x.point.coords))?,
+        try_stack(py_, "normals", s.len(), s.iter().map(|x| x.normal))?,
+    ))
 }
 
 /// A closed triangle mesh of a solid object.
@@ -127,7 +127,7 @@ impl PyMesh {
         let s = py(interruptible(py_, |c| {
             self.inner.sample_contacts_with(n, seed, c)
         })?)?;
-        Ok(surface_arrays(py_, &s))
+        surface_arrays(py_, &s)
     }
 
     /// Up to `n` antipodal pairs within friction `mu`: `(points (k, 2, 3), normals (k, 2, 3))`;
@@ -163,7 +163,7 @@ impl PyMesh {
         let (_, _, data) = rows(points, "points", &[3])?;
         let pts = points_of(&data);
         let r = py(py_.detach(|| self.inner.project_many(&pts)))?;
-        Ok(surface_arrays(py_, &r))
+        surface_arrays(py_, &r)
     }
 
     /// First hit of the ray `origin + s·direction`: `(point, inward normal)` or `None`.

@@ -44,7 +44,7 @@ impl PyPrimitive {
     /// Contact frames at surface parameters `params` (`(p,)` or `(k, p)`):
     /// `(r, n, o, t)`, each `(3,)` or `(k, 3)`; `n` is the unit inward normal, `n = o × t`.
     fn contact<'py>(&self, py_: Python<'py>, params: &Bound<'py, PyAny>) -> PyResult<Frame4<'py>> {
-        let a = dense(params)?;
+        let a = dense(params, "params")?;
         let p = self.inner.param_count();
         let (single, k) = match a.shape.as_slice() {
             [n] if *n == p => (true, 1),
@@ -75,12 +75,15 @@ impl PyPrimitive {
         )
     }
 
-    /// A closed triangle mesh of the solid (`resolution` at most 1024).
+    /// A closed triangle mesh of the solid (`resolution` from 3 — 1 for a `Box` — to 1024;
+    /// smaller values raise `OutOfRangeError`, they are not clamped).
     #[pyo3(signature = (resolution=Int::from(32)))]
     #[pyo3(text_signature = "($self, resolution=32)")]
-    fn to_mesh(&self, resolution: Int) -> PyResult<PyMesh> {
+    fn to_mesh(&self, py_: Python<'_>, resolution: Int) -> PyResult<PyMesh> {
+        let min = self.inner.min_resolution();
+        let resolution = resolution.count_min("resolution", min)?;
         Ok(PyMesh {
-            inner: py(self.inner.to_mesh(resolution.count("resolution")?))?,
+            inner: py(py_.detach(|| self.inner.to_mesh(resolution)))?,
         })
     }
 }

@@ -256,8 +256,8 @@ fn score_batch(
     tol: Option<f64>,
 ) -> PyResult<PyScoreBatch> {
     let geo = geometry_of(object)?;
-    let a = dense(points)?;
-    let b = dense(normals)?;
+    let a = dense(points, "points")?;
+    let b = dense(normals, "normals")?;
     if a.shape.len() != 3 || a.shape[2] != 3 {
         return Err(shape_error("points", "(B, m, 3)", &a.shape));
     }
@@ -269,17 +269,20 @@ fn score_batch(
     let opts = score_opts(kn, kt, stiffness, tol)?;
     // Building the B·m contacts is part of the batch work: also without the GIL.
     let scores = py(interruptible(py_, |c| {
-        let grasps = (0..bn)
-            .map(|g| {
-                let span = g * m * 3..(g + 1) * m * 3;
+        let mut grasps = graspq_core::alloc::with_capacity("score_batch grasps", bn)?;
+        for g in 0..bn {
+            let span = g * m * 3..(g + 1) * m * 3;
+            grasps.push(
                 contacts_from(&a.data[span.clone()], &b.data[span], model)
-                    .map_err(|e| e.in_grasp(g))
-            })
-            .collect::<graspq_core::Result<Vec<_>>>()?;
+                    .map_err(|e| e.in_grasp(g))?,
+            );
+        }
         gs::score_batch_checked(&geo, &grasps, &opts, c)
     })?)?;
+    let mut out = py(graspq_core::alloc::with_capacity("score_batch scores", scores.len()))?;
+    out.extend(scores.iter().map(PyScore::of));
     Ok(PyScoreBatch {
-        scores: scores.iter().map(PyScore::of).collect(),
+        scores: out,
         stiffness,
     })
 }

@@ -61,9 +61,18 @@ fn to_py<const D: usize>(r: w::TaskScale<D>) -> PyTaskScale {
     }
 }
 
-/// `T` of shape `(D, k)` (a `(D,)` vector is one column).
+/// `T` of shape `(D, k)` (a `(D,)` vector is one column); a NaN or infinite entry is named as
+/// the caller indexed it (`ellipsoid[2, 3]`).
 fn ellipsoid_matrix(obj: &Bound<'_, PyAny>, d: usize) -> PyResult<DMatrix<f64>> {
-    let a = dense(obj)?;
+    let a = dense(obj, "ellipsoid")?;
+    if let Some(j) = a.data.iter().position(|x| !x.is_finite()) {
+        let e = graspq_core::GraspqError::NonFinite {
+            item: "ellipsoid".into(),
+            index: j,
+            value: a.data[j],
+        };
+        return Err(crate::errors::error(e.at_shape("ellipsoid", &a.shape)));
+    }
     match a.shape.as_slice() {
         [r, k] if *r == d => Ok(DMatrix::from_row_slice(d, *k, &a.data)),
         [r] if *r == d => Ok(DMatrix::from_column_slice(d, 1, &a.data)),

@@ -22,6 +22,18 @@ pub struct PyContact {
     inner: AnyContact,
 }
 
+/// `NonFiniteError` naming `item[k]` for the first NaN or infinite coordinate.
+fn finite(item: &str, v: &[f64]) -> PyResult<()> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(crate::errors::error(graspq_core::GraspqError::NonFinite {
+            item: item.into(),
+            index: k,
+            value: v[k],
+        })),
+        None => Ok(()),
+    }
+}
+
 fn make(
     p: &Bound<'_, PyAny>,
     n: &Bound<'_, PyAny>,
@@ -32,9 +44,16 @@ fn make(
 ) -> PyResult<PyContact> {
     let p = vector(p, "p", None)?;
     let n = vector(n, "n", Some(p.len()))?;
+    // A single contact's coordinates are named by the argument and the coordinate (`p[1]`),
+    // not as the core names contacts of a grasp (`points[0]`).
+    finite("p", &p)?;
+    finite("n", &n)?;
     match p.len() {
         3 => {
             let t = tangent.map(|t| fixed::<3>(t, "tangent")).transpose()?;
+            if let Some(t) = &t {
+                finite("tangent", t.as_slice())?;
+            }
             let c = py(w::SpatialContact::new(
                 Vector3::from_column_slice(&p),
                 Vector3::from_column_slice(&n),
@@ -243,7 +262,7 @@ pub struct PyGrasp {
 }
 
 pub(crate) fn cone(edges: Option<Int>) -> PyResult<w::Cone> {
-    match opt_count(edges, "cone_edges")? {
+    match opt_count(edges, "cone_edges", 3)? {
         None => Ok(w::Cone::Exact),
         Some(n) => py(w::Cone::linearised(n)),
     }
@@ -305,7 +324,9 @@ impl PyGrasp {
         torque_origin: Option<&Bound<'_, PyAny>>,
         length_scale: Option<f64>,
     ) -> PyResult<Self> {
-        // No contacts: spatial, and the core's `SpatialGrasp::new` reports `EmptyError`.
+        // What the form of `G_i` needs: 2 contacts in the invariant form, 1 in the classic.
+        let invariant = torque_origin.is_none() && length_scale.is_none();
+        py(w::check_contact_count(contacts.len(), invariant))?;
         let planar = matches!(
             contacts.first().map(|c| &c.inner),
             Some(AnyContact::Planar(_))
@@ -459,7 +480,7 @@ pub(crate) fn point_arrays(
 ) -> PyResult<Arrays> {
     let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
         if single {
-            let a = dense(obj)?;
+            let a = dense(obj, item)?;
             if a.shape.len() != 2 || !(a.shape[1] == 2 || a.shape[1] == 3) {
                 return Err(shape_error(item, "(m, 3) or (m, 2)", &a.shape));
             }
@@ -486,12 +507,46 @@ pub(crate) fn point_arrays(
     Ok((b, m, dim, p, n))
 }
 
-/// `μ_s` of a batch call (`None`: zero, ignored by hard contacts).
-pub(crate) fn mu_s_values(mu_s: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
-    Ok(match mu_s {
-        Some(v) => dense(v)?.data,
-        None => vec![0.0],
-    })
+/// `μ_s` of a batch call (`None`: zero, ignored by hard contacts), checked as
+/// [`coefficients`].
+pub(crate) fn mu_s_values(
+    mu_s: Option<&Bound<'_, PyAny>>,
+    b: usize,
+    m: usize,
+    single: bool,
+) -> PyResult<Vec<f64>> {
+    match mu_s {
+        Some(v) => coefficients(v, "mu_s", b, m, single),
+        None => Ok(vec![0.0]),
+    }
+}
+
+/// A coefficient array of a batch call (`mu`, `mu_s`), flat: a scalar, one value per grasp
+/// `(B,)` or one per contact `(B, m)` (for one grasp: a scalar or `(m,)`). Any other
+/// multi-dimensional shape is a `ShapeError` stating the shape as passed (a `(5, 5)` `mu` is
+/// `(5, 5)`, not its 25 entries); the lengths of flat arrays are checked by the core.
+pub(crate) fn coefficients(
+    obj: &Bound<'_, PyAny>,
+    item: &str,
+    b: usize,
+    m: usize,
+    single: bool,
+) -> PyResult<Vec<f64>> {
+    let a = dense(obj, item)?;
+    let ok = match a.shape.as_slice() {
+        [] | [_] => true,
+        [g, i] => !single && (*g, *i) == (b, m),
+        _ => false,
+    };
+    if !ok {
+        let expected = if single {
+            format!("a scalar or ({m},)")
+        } else {
+            format!("a scalar, ({b},) or ({b}, {m})")
+        };
+        return Err(shape_error(item, &expected, &a.shape));
+    }
+    Ok(a.data)
 }
 
 /// A batch call's classic-form torque origin, `dim` coordinates.
@@ -508,7 +563,7 @@ pub(crate) fn batch3(
     obj: &Bound<'_, PyAny>,
     item: &str,
 ) -> PyResult<(usize, usize, usize, Vec<f64>)> {
-    let a = dense(obj)?;
+    let a = dense(obj, item)?;
     if a.shape.len() != 3 || !(a.shape[2] == 2 || a.shape[2] == 3) {
         return Err(shape_error(item, "(B, m, 3) or (B, m, 2)", &a.shape));
     }
@@ -548,8 +603,8 @@ fn distance_batch<'py>(
         Some(t) => Some(batch3(t, "tangents")?.3),
         None => None,
     };
-    let mu = dense(mu)?.data;
-    let mu_s = mu_s_values(mu_s)?;
+    let mu = coefficients(mu, "mu", b, m, false)?;
+    let mu_s = mu_s_values(mu_s, b, m, false)?;
     let origin = torque_origin_of(torque_origin, dim)?;
     let spec = w::BatchSpec {
         dim,
@@ -566,7 +621,7 @@ fn distance_batch<'py>(
         criterion: py(criterion.parse())?,
         options: with_threshold(opts(cone_edges, tol)?, threshold)?,
     };
-    let threads = opt_count(threads, "threads")?;
+    let threads = opt_count(threads, "threads", 1)?;
     let r = py(interruptible(py_, |c| {
         w::distance_batch_with(&spec, threads, c)
     })?)?;

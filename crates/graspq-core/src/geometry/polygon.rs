@@ -114,15 +114,15 @@ impl Polygon {
     ///
     /// Errors: `Degenerate` for fewer than three vertices, two coinciding vertices, all vertices
     /// collinear, or two edges that cross or touch (naming the edges and the point); `NonFinite`
-    /// (flat index `2·i + j`) for NaN or infinite coordinates.
+    /// (`vertices[i, j]`) for NaN or infinite coordinates.
     pub fn new(vertices: &[Point2<f64>]) -> Result<Self> {
         let n = vertices.len();
         for (i, p) in vertices.iter().enumerate() {
             for (j, &x) in [p.x, p.y].iter().enumerate() {
                 if !x.is_finite() {
-                    return Err(GraspqError::NonFinite {
+                    return Err(GraspqError::NonFiniteAt {
                         item: "vertices".into(),
-                        index: 2 * i + j,
+                        index: vec![i, j],
                         value: x,
                     });
                 }
@@ -448,7 +448,7 @@ mod tests {
         assert!(e(&[[0., 0.], [1., 0.], [1., 0.], [0., 1.]]).contains("coincide"));
         assert!(e(&[[0., 0.], [1., 0.], [2., 0.]]).contains("collinear"));
         assert!(e(&[[0., 0.], [1., 1.], [1., 0.], [0., 1.]]).contains("not simple"));
-        assert!(e(&[[0., 0.], [f64::NAN, 0.], [0., 1.]]).contains("vertices[2]"));
+        assert!(e(&[[0., 0.], [f64::NAN, 0.], [0., 1.]]).contains("vertices[1, 0] is not finite"));
         // A spike folding back on itself.
         assert!(e(&[[0., 0.], [2., 0.], [1., 0.], [1., 1.]]).contains("not simple"));
     }

@@ -18,9 +18,9 @@ fn validate<const D: usize>(item: &str, coords: impl Iterator<Item = [f64; D]>) 
     for (i, c) in coords.enumerate() {
         for (j, &x) in c.iter().enumerate() {
             if !x.is_finite() {
-                return Err(GraspqError::NonFinite {
+                return Err(GraspqError::NonFiniteAt {
                     item: item.to_string(),
-                    index: i * D + j,
+                    index: vec![i, j],
                     value: x,
                 });
             }
@@ -70,7 +70,7 @@ pub struct PlanarVertices<'a> {
 }
 
 impl<'a> PlanarVertices<'a> {
-    /// Validates `points`: errors `Empty`, `NonFinite` (flat index `2·i + j`), or `Degenerate`
+    /// Validates `points`: errors `Empty`, `NonFinite` (`points[i, j]`), or `Degenerate`
     /// when every vertex coincides (no extent, so `ρ_max` could vanish).
     pub fn new(points: &'a [Point2<f64>]) -> Result<Self> {
         validate::<2>("vertices", points.iter().map(|p| [p.x, p.y]))?;
@@ -106,7 +106,7 @@ pub struct SpatialVertices<'a> {
 }
 
 impl<'a> SpatialVertices<'a> {
-    /// Validates `points` (see [`PlanarVertices::new`]; flat index `3·i + j`).
+    /// Validates `points` (see [`PlanarVertices::new`]; `points[i, j]`).
     pub fn new(points: &'a [Point3<f64>]) -> Result<Self> {
         validate::<3>("vertices", points.iter().map(|p| [p.x, p.y, p.z]))?;
         Ok(Self { points })
@@ -165,7 +165,7 @@ mod tests {
             Point3::new(1.0, f64::INFINITY, 0.0),
         ];
         match SpatialVertices::new(&bad).unwrap_err() {
-            GraspqError::NonFinite { index, .. } => assert_eq!(index, 4),
+            GraspqError::NonFiniteAt { index, .. } => assert_eq!(index, vec![1, 1]),
             e => panic!("{e}"),
         }
         let same = [Point2::new(1.0, 1.0); 3];

@@ -12,31 +12,40 @@ fn parse_error(item: &str, what: impl std::fmt::Display) -> GraspqError {
     }
 }
 
+/// The error of a file whose extension names a format graspq does not read.
+fn unsupported(item: &str, ext: &str) -> GraspqError {
+    parse_error(
+        item,
+        format!(
+            "unsupported format \".{ext}\": graspq reads .obj (Wavefront) and .stl (ASCII or \
+             binary); convert the mesh first (e.g. trimesh.load(path).export(\"mesh.stl\"))"
+        ),
+    )
+}
+
 fn read(path: &Path) -> Result<Vec<u8>> {
     std::fs::read(path).map_err(|e| GraspqError::io(path, "read", &e))
 }
 
 impl Mesh {
-    /// Loads an `.obj` or `.stl` file (chosen by extension, case-insensitive; other extensions
-    /// are sniffed: a file starting with `solid` or of binary STL size is read as STL, anything
-    /// else as OBJ). The result is validated as by [`Mesh::new`]. Errors: `Io` when the file
-    /// cannot be read (Python: `FileNotFoundError`, `PermissionError`, ...), `Parse` when it is
-    /// not a mesh, then the errors of [`Mesh::new`].
+    /// Loads an `.obj` or `.stl` file (chosen by extension, case-insensitive). A file without
+    /// an extension is sniffed: one starting with `solid` or of binary STL size is read as STL,
+    /// anything else as OBJ. Any other extension (`.ply`, `.off`, ...) is `Parse` naming the
+    /// extension and the supported formats, unless its bytes are STL. The result is validated as
+    /// by [`Mesh::new`]. Errors: `Io` when the file cannot be read (Python: `FileNotFoundError`,
+    /// `PermissionError`, ...), `Parse` when it is not a mesh, then the errors of [`Mesh::new`].
     pub fn load(path: impl AsRef<Path>) -> Result<Mesh> {
         let path = path.as_ref();
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
+        let ext = path.extension().map(|e| e.to_string_lossy().to_string());
         let bytes = read(path)?;
         let item = path.display().to_string();
-        match ext.as_deref() {
+        let stl_bytes = bytes.starts_with(b"solid") || is_binary_stl_size(&bytes);
+        match ext.as_deref().map(str::to_ascii_lowercase).as_deref() {
             Some("obj") => Mesh::parse_obj(&bytes, &item),
             Some("stl") => Mesh::parse_stl(&bytes, &item),
-            _ if bytes.starts_with(b"solid") || is_binary_stl_size(&bytes) => {
-                Mesh::parse_stl(&bytes, &item)
-            }
-            _ => Mesh::parse_obj(&bytes, &item),
+            _ if stl_bytes => Mesh::parse_stl(&bytes, &item),
+            None => Mesh::parse_obj(&bytes, &item),
+            Some(_) => Err(unsupported(&item, ext.as_deref().unwrap_or_default())),
         }
     }
 
@@ -124,5 +133,30 @@ fn is_binary_stl_size(bytes: &[u8]) -> bool {
     bytes.len() >= 84 && {
         let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
         bytes.len() as u64 == 84 + 50 * n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unknown_extension_is_an_unsupported_format_not_an_empty_mesh() {
+        let dir = std::env::temp_dir().join(format!("graspq-load-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let ply = dir.join("x.PLY");
+        std::fs::write(&ply, "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n").unwrap();
+        let e = Mesh::load(&ply).unwrap_err();
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "cannot parse {}: unsupported format \".PLY\": graspq reads .obj (Wavefront) and \
+                 .stl (ASCII or binary); convert the mesh first (e.g. \
+                 trimesh.load(path).export(\"mesh.stl\"))",
+                ply.display()
+            )
+        );
+        assert_eq!(e.kind(), "Parse");
     }
 }

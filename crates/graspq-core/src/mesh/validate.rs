@@ -34,9 +34,9 @@ pub fn check_arrays(vertices: &[Point3<f64>], faces: &[[usize; 3]]) -> Result<Ve
     for (i, v) in vertices.iter().enumerate() {
         for k in 0..3 {
             if !v[k].is_finite() {
-                return Err(GraspqError::NonFinite {
+                return Err(GraspqError::NonFiniteAt {
                     item: "vertices".into(),
-                    index: 3 * i + k,
+                    index: vec![i, k],
                     value: v[k],
                 });
             }

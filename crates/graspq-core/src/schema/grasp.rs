@@ -68,10 +68,8 @@ impl GraspDoc {
     /// The grasp, validated: contacts (errors name `contacts[i]` and, from the wrench API,
     /// `normals[i]`, ...), the torque origin's length, the grasp as a whole.
     pub fn grasp(&self) -> Result<AnyGrasp> {
-        let first = self.contacts.first().ok_or_else(|| GraspqError::Empty {
-            item: "contacts".into(),
-            min: 1,
-        })?;
+        crate::wrench::check_contact_count(self.contacts.len(), !self.is_classic())?;
+        let first = &self.contacts[0];
         let dim = first.dim();
         if dim != 2 && dim != 3 {
             return Err(shape("contacts[0].point", "(2,) or (3,)", dim));

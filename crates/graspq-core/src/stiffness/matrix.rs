@@ -38,9 +38,9 @@ fn symmetric_part<const N: usize>(
         for c in 0..N {
             let x = k[(r, c)];
             if !x.is_finite() {
-                return Err(GraspqError::NonFinite {
+                return Err(GraspqError::NonFiniteAt {
                     item: item.to_string(),
-                    index: r * N + c,
+                    index: vec![r, c],
                     value: x,
                 });
             }
@@ -368,7 +368,7 @@ mod tests {
         let mut m = Matrix6::identity();
         m[(4, 1)] = f64::NAN;
         match SpatialStiffness::new(m).unwrap_err() {
-            GraspqError::NonFinite { index, .. } => assert_eq!(index, 25),
+            GraspqError::NonFiniteAt { index, .. } => assert_eq!(index, vec![4, 1]),
             e => panic!("{e}"),
         }
         assert_eq!(

@@ -10,6 +10,40 @@ use super::support::{Cone, contact_q, linearised_generators};
 use crate::error::{GraspqError, Result};
 use nalgebra::SVector;
 
+/// Checks that `m` contacts can make a grasp in the chosen form of `G_i`, saying what is
+/// needed: the invariant form (ZQ eqs. 28–32, `invariant`) scales torques by `R`, the mean
+/// distance of the contacts from their centroid (eq. 32), so it needs at least 2 contacts at
+/// distinct points (one contact has `R = 0`); the classic form (eqs. 5–7, a torque origin or a
+/// length scale) takes any nonempty set. Errors: `Empty` (no contacts, with the minimum of the
+/// form), `Degenerate` (one contact in the invariant form). Used by the Python `Grasp`, the
+/// batches and the JSON schema; [`super::SpatialGrasp::new`] then checks the points.
+pub fn check_contact_count(m: usize, invariant: bool) -> Result<()> {
+    match (m, invariant) {
+        (0, _) => Err(GraspqError::Empty {
+            item: "contacts".into(),
+            min: if invariant { 2 } else { 1 },
+        }),
+        (1, true) => Err(GraspqError::Degenerate {
+            item: "contacts".into(),
+            reason: "a single contact has no invariant torque scale: R (ZQ eq. 32) is the mean \
+                     distance of the contacts from their centroid, so the invariant form needs \
+                     at least 2 contacts at distinct points (give torque_origin or length_scale \
+                     for the classic form, which takes one)"
+                .into(),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// `m` contacts within [`super::MAX_ENUMERATION_CONTACTS`] for the `2^m − 1` subset enumeration.
+fn check_enumeration(m: usize) -> Result<()> {
+    let max = super::MAX_ENUMERATION_CONTACTS;
+    crate::limits::check("contacts", m as u128, max as u128, || {
+        let subsets = (1u128 << m.min(127)) - 1;
+        format!("the enumeration of W_c^M would visit 2^{m} - 1 = {subsets} subsets")
+    })
+}
+
 fn q_vector<const D: usize>(cols: &[ContactColumns<D>], u: &[f64; D], cone: Cone) -> Vec<f64> {
     cols.iter().map(|c| contact_q(c, u, cone).0).collect()
 }
@@ -86,8 +120,10 @@ macro_rules! grasp_api {
             }
 
             /// `q_{W_c^M}(u)` by the literal `2^m − 1` subset enumeration (eqs. 39–40), the
-            /// reference for the `O(m)` identity. Errors beyond `MAX_ENUMERATION_CONTACTS`.
+            /// reference for the `O(m)` identity. More than `MAX_ENUMERATION_CONTACTS`
+            /// contacts is `ResourceLimit` (docs/limits.md), refused before any support value.
             pub fn q_wm_enumerated(&self, u: &SVector<f64, $d>, cone: Cone) -> Result<f64> {
+                check_enumeration(self.columns().len())?;
                 q_wm_enumerated(&q_vector(self.columns(), &(*u).into(), cone))
             }
 

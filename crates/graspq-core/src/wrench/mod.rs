@@ -71,6 +71,7 @@ pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tang
 pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub(crate) use distance::{distance_exceeds, local_worst_direction};
 pub use forces::{ContactForces, ForceObjective, Ray};
+pub use grasp::check_contact_count;
 pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
 pub use min_friction::{
     FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,

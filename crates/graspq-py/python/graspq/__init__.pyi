@@ -91,7 +91,8 @@ class UnknownNameError(GraspqError): ...
 class ParseError(GraspqError): ...
 class ResourceLimitError(GraspqError): ...
 
-# Every error kind of the core and its class (Io: OSError, Interrupted: KeyboardInterrupt).
+# Every error kind of the core and its class (Io: OSError, Interrupted: KeyboardInterrupt,
+# AllocationFailed: MemoryError).
 ERROR_CLASSES: dict[str, type[BaseException]]
 
 # ---- stiffness

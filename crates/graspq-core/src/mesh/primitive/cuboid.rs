@@ -94,7 +94,7 @@ impl Surface for Cuboid {
         Ok(place(&self.center, &self.rotation, frame, grad))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
-        super::surface::check_resolution(resolution)?;
+        super::surface::check_resolution(resolution, 1)?;
         // Each face is a (res × res) grid; shared edge vertices are welded by Mesh::new.
         let res = resolution.max(1);
         let h = self.half_extents;

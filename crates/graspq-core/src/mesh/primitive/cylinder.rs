@@ -90,7 +90,7 @@ impl Surface for Cylinder {
         Ok(place(&self.center, &self.rotation, frame, grad))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
-        super::surface::check_resolution(resolution)?;
+        super::surface::check_resolution(resolution, 3)?;
         let nb = (2 * resolution).max(6);
         let (a, b) = (self.radii.x, self.radii.y);
         let (y0, y1) = self.y_range;

@@ -86,7 +86,7 @@ impl Surface for Ellipsoid {
         Ok(place(&self.center, &self.rotation, f, g))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
-        super::surface::check_resolution(resolution)?;
+        super::surface::check_resolution(resolution, 3)?;
         let map = |p: Vector3<f64>| self.center + self.rotation * p.component_mul(&self.semi_axes);
         let (v, f) = uv_sphere(resolution);
         Mesh::new(v.into_iter().map(map).collect(), f)

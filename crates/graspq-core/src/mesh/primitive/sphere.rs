@@ -47,7 +47,7 @@ impl Surface for Sphere {
         Ok(place(&self.center, &Rotation3::identity(), f, g))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
-        super::surface::check_resolution(resolution)?;
+        super::surface::check_resolution(resolution, 3)?;
         let (v, f) = uv_sphere(resolution);
         Mesh::new(
             v.into_iter()

@@ -159,8 +159,29 @@ impl Surface for Primitive {
     }
 }
 
-/// `resolution` of [`Surface::to_mesh`] within [`crate::limits::MAX_RESOLUTION`].
-pub(crate) fn check_resolution(resolution: usize) -> Result<()> {
+impl Primitive {
+    /// The smallest `resolution` [`Surface::to_mesh`] accepts: 1 for a box (one square per
+    /// face), 3 for the round solids (three segments around).
+    pub fn min_resolution(&self) -> usize {
+        match self {
+            Primitive::Cuboid(_) => 1,
+            _ => 3,
+        }
+    }
+}
+
+/// `resolution` of [`Surface::to_mesh`]: at least `min` (3 segments around for the round
+/// solids, 1 per edge for the box; smaller values are refused, not clamped) and within
+/// [`crate::limits::MAX_RESOLUTION`].
+pub(crate) fn check_resolution(resolution: usize, min: usize) -> Result<()> {
+    if resolution < min {
+        return Err(GraspqError::OutOfRange {
+            item: "resolution".into(),
+            index: 0,
+            requirement: format!(">= {min}"),
+            value: resolution as f64,
+        });
+    }
     let max = crate::limits::MAX_RESOLUTION;
     crate::limits::check("resolution", resolution as u128, max as u128, || {
         let t = 2 * resolution as u128 * resolution as u128;
