@@ -228,7 +228,7 @@ def test_broken_objects_are_reported_by_name_while_the_others_complete(client, t
     (data / "broken.obj").write_text("this is not a mesh\n")
     p, n = sampled("cuboid.obj", 30, 5)
     nan_p = p.copy()
-    nan_p[7, 2, 1] = np.nan
+    nan_p[17, 2, 1] = np.nan  # chunk 1 (chunk=10), its grasp 7
     manifest = write_dataset(data, {
         "good": ("cuboid.obj", {"points": p, "normals": n}),
         "bad_mesh": (str(data / "broken.obj"), {"points": p, "normals": n}),
@@ -255,16 +255,18 @@ def test_broken_objects_are_reported_by_name_while_the_others_complete(client, t
     assert s.failed == 3
     assert not list((out / "bad_mesh").glob("part-*"))
     bad = next(e for e in errors if e["object"] == "one_bad_grasp")
-    assert bad["grasp"] == 7 and bad["error"] == "NonFiniteError" and "points" in bad["message"]
+    assert bad["grasp"] == 17 and bad["error"] == "NonFiniteError"
+    # named by its index in the object's arrays, not within its chunk
+    assert bad["message"] == "points[17, 2, 1] is not finite (got NaN)"
     # the good object is complete; the one bad grasp has null measures, its neighbours values
     assert_object_equals_direct(out, manifest, "good")
     rows = object_rows(out, "one_bad_grasp")
     assert rows["grasp"].to_pylist() == list(range(30))
-    assert all(rows[c][7].as_py() is None for c in BUILTIN)
-    ok = np.delete(np.arange(30), 7)
+    assert all(rows[c][17].as_py() is None for c in BUILTIN)
+    ok = np.delete(np.arange(30), 17)
     ref = gq.score_batch(gq.Mesh.load(OBJECTS / "cuboid.obj"), p[ok], n[ok], mu=0.5, tol=TOL)
     for c in BUILTIN:
-        got = np.delete(rows[c].to_numpy(zero_copy_only=False), 7).astype(getattr(ref, c).dtype)
+        got = np.delete(rows[c].to_numpy(zero_copy_only=False), 17).astype(getattr(ref, c).dtype)
         assert np.array_equal(got, getattr(ref, c), equal_nan=True), c
     # a rerun retries the failed chunks (still failing) and still reports the written grasp error
     again = gd.score_dataset(manifest, out, client=client, tol=TOL, progress=False)

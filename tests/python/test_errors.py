@@ -1,7 +1,8 @@
 """The exception hierarchy of the wheel, and every class raised by a real call.
 
 Every input error is a ValueError subclass of `GraspqError`; files that cannot be read raise
-`OSError` subclasses and interrupted calls `KeyboardInterrupt`. `gq.ERROR_CLASSES` maps each
+`OSError` subclasses, interrupted calls `KeyboardInterrupt`, and buffers that cannot be allocated
+`MemoryError`. `gq.ERROR_CLASSES` maps each
 kind of the core to its class; `TRIGGERS` below raises each of them through the public API.
 """
 
@@ -64,6 +65,10 @@ TRIGGERS: dict[str, tuple[Callable[[Path], object], str]] = {
         "n = 1000000000 exceeds the limit of 10000000: 1000000000 samples would need 56.0 GB",
     ),
     "Io": (lambda t: gq.Mesh.load(t / "missing.stl"), "No such file or directory"),
+    "AllocationFailed": (
+        lambda t: gq.distance_batch(np.broadcast_to(np.eye(3)[None], (10**13, 3, 3)), np.eye(3), 0.5),
+        "cannot allocate 720.0 TB for points (90000000000000 × 8 B)",
+    ),
     "Interrupted": (lambda t: interrupt_a_long_fixture(), ""),
 }
 
@@ -82,8 +87,10 @@ def test_every_kind_has_a_class_and_a_trigger() -> None:
     assert set(gq.ERROR_CLASSES) == set(TRIGGERS)
     assert gq.ERROR_CLASSES["Io"] is OSError
     assert gq.ERROR_CLASSES["Interrupted"] is KeyboardInterrupt
+    assert gq.ERROR_CLASSES["AllocationFailed"] is MemoryError
+    builtin = ("Io", "Interrupted", "AllocationFailed")
     for kind, cls in gq.ERROR_CLASSES.items():
-        if kind in ("Io", "Interrupted"):
+        if kind in builtin:
             continue
         assert cls is getattr(gq, kind + "Error")
         assert issubclass(cls, gq.GraspqError) and issubclass(cls, ValueError), kind
@@ -94,7 +101,7 @@ def test_every_kind_has_a_class_and_a_trigger() -> None:
         for name, obj in vars(gq).items()
         if isinstance(obj, type) and issubclass(obj, gq.GraspqError) and obj is not gq.GraspqError
     }
-    assert classes == {k + "Error" for k in gq.ERROR_CLASSES if k not in ("Io", "Interrupted")}
+    assert classes == {k + "Error" for k in gq.ERROR_CLASSES if k not in builtin}
 
 
 @pytest.mark.parametrize("kind", sorted(TRIGGERS))
@@ -109,6 +116,8 @@ def test_every_class_is_raised(kind: str, tmp_path: Path) -> None:
     # An input error is not also a file error, and the other way round.
     if kind not in ("Io", "Interrupted"):
         assert not isinstance(e.value, OSError)
+    if kind == "AllocationFailed":
+        assert not isinstance(e.value, ValueError)
 
 
 def test_version_matches_package_metadata() -> None:

@@ -44,7 +44,7 @@ def test_negative_and_huge_counts_name_the_argument() -> None:
         m.sample_contacts(2.5)  # type: ignore[arg-type]
     # Every u64 is a seed; numpy integers are integers.
     assert m.sample_contacts(np.int64(3), seed=2**64 - 1)[0].shape == (3, 3)
-    with pytest.raises(gq.OutOfRangeError, match=r"^resolution\[0\] must be >= 0"):
+    with pytest.raises(gq.OutOfRangeError, match=r"^resolution\[0\] must be >= 3 \(got -4\)$"):
         gq.Sphere([0, 0, 0], 1.0).to_mesh(-4)
     with pytest.raises(gq.OutOfRangeError, match=r"^fingers\[0\] must be >= 0 \(got -3\)"):
         gq.optimal_fixture(regular(5), fingers=-3)

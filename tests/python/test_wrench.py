@@ -178,7 +178,8 @@ def test_errors(call, error, message):
 def test_enumeration_too_large():
     p, n = sphere_batch(1, 21, seed=5)
     g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[0], n[0])])
-    with pytest.raises(gq.OutOfRangeError):
+    # a resource limit, as docs/limits.md says, not an input out of range
+    with pytest.raises(gq.ResourceLimitError, match=r"^contacts = 21 exceeds the limit of 20"):
         g.q_wm_enumerated(np.ones(6))
 
 

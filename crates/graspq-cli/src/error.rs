@@ -155,11 +155,22 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(path: &Path, text: &str) -> Re
     serde_json::from_str(text).map_err(|e| {
         let full = e.to_string();
         let suffix = format!(" at line {} column {}", e.line(), e.column());
+        let mut message = full.strip_suffix(&suffix).unwrap_or(&full).to_string();
+        // A wrong type or value ("invalid value: integer -1, expected usize") is prefixed with
+        // the field it is the value of, as the document spells it (`cone_edges: ...`,
+        // `contacts[0].mu: ...`); serde's messages about fields already name them.
+        let names_field = message.starts_with("unknown field") || message.starts_with("missing field");
+        if e.is_data()
+            && !names_field
+            && let Some(at) = crate::json_path::path_at(text, e.line(), e.column())
+        {
+            message = format!("{at}: {message}");
+        }
         CliError::Json {
             path: path.display().to_string(),
             line: e.line(),
             column: e.column(),
-            message: full.strip_suffix(&suffix).unwrap_or(&full).to_string(),
+            message,
         }
     })
 }
@@ -208,6 +219,17 @@ mod tests {
         assert!(
             e.to_string()
                 .starts_with("g.json: invalid JSON at line 1, column 24: unknown field `extra`"),
+            "{e}"
+        );
+        // a wrong type names its field as the document does
+        let e = parse_json::<graspq_core::schema::GraspDoc>(
+            Path::new("g.json"),
+            "{\"contacts\": [{\"point\": [1, 0, 0], \"normal\": [-1, 0, 0], \"mu\": \"x\"}]}",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string()
+                .contains(": contacts[0].mu: invalid type: string \"x\", expected f64"),
             "{e}"
         );
     }

@@ -1,11 +1,11 @@
 //! The load measures of `graspq eval`: a ray and the least contact forces for one wrench
 //! (`--wrench`), the scale of a task wrench set (`--task`), in the user's units with torques about
 //! `--about` (graspq_core::wrench::forces, task_scale).
-use crate::error::{Context, Result, read_json};
+use crate::error::{Context, Result, parse_json, read_json};
 use graspq_core::wrench as w;
 use nalgebra::{DMatrix, SVector};
 use serde_json::{Value, json};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The flags of the load measures.
 #[derive(clap::Args)]
@@ -23,7 +23,8 @@ pub struct LoadArgs {
     pub about: Option<Vec<f64>>,
     /// A task wrench set as JSON: `{"ellipsoid": T}` (rows of the 6 × k matrix T, S = {T v :
     /// |v| ≤ 1}) or `{"wrenches": [[...], ...]}` (S = their convex hull): the largest λ with
-    /// λ·S inside the grasp's wrench set, per criterion.
+    /// λ·S inside the grasp's wrench set, per criterion. A file, or the JSON text itself (an
+    /// argument starting with `{` or `[`).
     #[arg(long)]
     pub task: Option<PathBuf>,
     /// μ*: the least friction coefficient at which the grasp is force closure (every frictional
@@ -252,8 +253,20 @@ pub fn measures<const D: usize, const N: usize>(
         ));
     }
     if let Some(path) = &args.task {
-        let doc: TaskDoc = read_json(path)?;
-        let origin = path.display();
+        // Inline JSON is told from a path by its first character, so that `{bad json` is
+        // reported as JSON, not as a missing file.
+        let inline = path
+            .to_str()
+            .filter(|s| s.trim_start().starts_with(['{', '[']));
+        let doc: TaskDoc = match inline {
+            Some(text) => parse_json(Path::new("--task"), text)?,
+            None => read_json(path)?,
+        };
+        let origin = if inline.is_some() {
+            "--task".to_string()
+        } else {
+            path.display().to_string()
+        };
         let mut rows = Vec::new();
         for &c in criteria {
             let s = match (&doc.ellipsoid, &doc.wrenches) {

@@ -17,6 +17,7 @@ mod error;
 mod eval_cmd;
 mod eval_measures;
 mod fixture_cmd;
+mod json_path;
 mod mesh_cmd;
 mod stiffness_cmd;
 mod svg;

@@ -77,7 +77,7 @@ fn score_reads_contacts_json_and_prints_both_measures() {
     )
     .unwrap();
     let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
-    assert!(err.contains("normals[0]"), "{err}");
+    assert!(err.contains("contacts[0].normal has norm 0"), "{err}");
     let err = fails(graspq().args(["mesh", "sample", "/nonexistent/x.obj"]));
     assert_eq!(
         err.trim_end(),

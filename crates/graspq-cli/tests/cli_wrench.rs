@@ -53,7 +53,7 @@ fn eval_rejects_bad_input_with_status_2() {
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
-    assert!(err.contains("normals[0]"), "{err}");
+    assert!(err.contains("contacts[0].normal has norm 2"), "{err}");
     std::fs::write(&f, r#"{"contacts": []}"#).unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
     assert!(err.contains("empty"), "{err}");

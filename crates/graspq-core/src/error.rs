@@ -196,6 +196,17 @@ pub enum GraspqError {
     /// `KeyboardInterrupt`; Ctrl-C).
     #[error("interrupted")]
     Interrupted,
+    /// An error of an entry that the caller names `at` where the core names it `item[index]`:
+    /// a JSON document's `contacts[2].normal` for the core's `normals[2]`. The message is the
+    /// source's with that name replaced (`contacts[2].normal has norm 2; ...`); its
+    /// [`GraspqError::kind`] is the kind of `source`.
+    #[error("{}", named_message(at, source))]
+    Named {
+        /// The entry as the caller names it.
+        at: String,
+        /// The error the core reported.
+        source: Box<GraspqError>,
+    },
     /// An error of one grasp of a batch: `source` names the contact within the grasp, the
     /// message names both as the caller indexed them (e.g. `normals[7, 2]`, or
     /// `grasp 7: contacts is degenerate: ...`). Its [`GraspqError::kind`] is the kind of
@@ -228,6 +239,17 @@ pub fn unravel(flat: usize, shape: &[usize]) -> Vec<usize> {
         rest /= len.max(1);
     }
     index
+}
+
+/// The message of [`GraspqError::Named`]: the source's leading `item[index]` replaced by `at`.
+fn named_message(at: &str, source: &GraspqError) -> String {
+    let text = source.to_string();
+    if let Some((item, index)) = indexed_item(source)
+        && let Some(rest) = text.strip_prefix(&format!("{item}[{index}]"))
+    {
+        return format!("{at}{rest}");
+    }
+    format!("{at}: {text}")
 }
 
 /// `item[index]` of the variants whose message starts with it, else `None`.
@@ -273,7 +295,9 @@ impl GraspqError {
             GraspqError::ResourceLimit { .. } => "ResourceLimit",
             GraspqError::AllocationFailed { .. } => "AllocationFailed",
             GraspqError::Interrupted => "Interrupted",
-            GraspqError::InGrasp { source, .. } => source.kind(),
+            GraspqError::InGrasp { source, .. } | GraspqError::Named { source, .. } => {
+                source.kind()
+            }
         }
     }
 
@@ -348,6 +372,19 @@ impl GraspqError {
         }
     }
 
+    /// This error, when it is about `item[index]` (a `NonFinite`, `OutOfRange`, `NotUnit` or
+    /// `NotOrthogonal` entry), as the error of the entry the caller names `at`
+    /// ([`GraspqError::Named`]); any other error is returned unchanged.
+    pub fn named(self, item: &str, index: usize, at: &str) -> GraspqError {
+        if indexed_item(&self) == Some((item, index)) {
+            return GraspqError::Named {
+                at: at.to_string(),
+                source: Box::new(self),
+            };
+        }
+        self
+    }
+
     /// This error as the error of grasp `grasp` of a batch ([`GraspqError::InGrasp`]).
     pub fn in_grasp(self, grasp: usize) -> GraspqError {
         GraspqError::InGrasp {
@@ -399,5 +436,24 @@ mod tests {
         assert_eq!(flat(23).at_shape("T", &[6, 6]), flat(23));
         assert_eq!(flat(23).at_shape("K", &[36]), flat(23));
         assert_eq!(flat(40).at_shape("K", &[6, 6]), flat(40));
+    }
+
+    #[test]
+    fn an_entry_is_named_as_the_document_names_it() {
+        let e = GraspqError::NotUnit {
+            item: "normals".into(),
+            index: 2,
+            value: 2.0,
+            tolerance: 1e-6,
+        };
+        let named = e.clone().named("normals", 2, "contacts[2].normal");
+        assert_eq!(
+            named.to_string(),
+            "contacts[2].normal has norm 2; expected a unit vector (tolerance 1e-6)"
+        );
+        assert_eq!(named.kind(), "NotUnit");
+        // another entry: unchanged
+        assert_eq!(e.clone().named("normals", 1, "contacts[1].normal"), e);
+        assert_eq!(e.clone().named("points", 2, "contacts[2].point"), e);
     }
 }

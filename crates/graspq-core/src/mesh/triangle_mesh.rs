@@ -45,6 +45,18 @@ impl std::fmt::Debug for Mesh {
     }
 }
 
+/// Probes ([`crate::alloc::probe`]) the peak memory of building a mesh of `faces` triangles and
+/// `vertices` vertices: [`MESH_BYTES_PER_FACE`] and [`MESH_BYTES_PER_VERTEX`], plus
+/// `extra_per_face` for a generator's own arrays (a primitive's `to_mesh` holds its faces and
+/// vertices while the mesh is built). `AllocationFailed` (`item = "mesh"`) when it cannot be had.
+pub(crate) fn probe_mesh(faces: usize, vertices: usize, extra_per_face: usize) -> Result<()> {
+    crate::alloc::probe::<u8>(
+        "mesh",
+        faces as u128 * (MESH_BYTES_PER_FACE + extra_per_face) as u128
+            + vertices as u128 * MESH_BYTES_PER_VERTEX as u128,
+    )
+}
+
 impl Mesh {
     /// A mesh from vertex positions and triangles (indices into `vertices`).
     ///
@@ -59,11 +71,7 @@ impl Mesh {
     /// mesh's own arrays and parry's acceleration structure), so a mesh the system cannot hold
     /// is [`GraspqError::AllocationFailed`] (`item = "mesh"`), not an abort.
     pub fn new(vertices: Vec<Point3<f64>>, faces: Vec<[usize; 3]>) -> Result<Mesh> {
-        crate::alloc::probe::<u8>(
-            "mesh",
-            faces.len() as u128 * MESH_BYTES_PER_FACE as u128
-                + vertices.len() as u128 * MESH_BYTES_PER_VERTEX as u128,
-        )?;
+        probe_mesh(faces.len(), vertices.len(), 0)?;
         let weld = check_arrays(&vertices, &faces)?;
         check_closed(&faces, &weld)?;
         let mut faces32: Vec<[u32; 3]> = crate::alloc::collect(

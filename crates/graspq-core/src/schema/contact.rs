@@ -55,6 +55,16 @@ pub struct ContactDefaults {
     pub kt: Option<f64>,
 }
 
+/// An error of the wrench API about contact `index` (`points[i]`, `normals[i]`,
+/// `tangents[i]`) named as the document names the field: `contacts[i].normal` (`at` is the
+/// contact's path).
+fn in_document(e: GraspqError, index: usize, at: &str) -> GraspqError {
+    let fields = [("points", "point"), ("normals", "normal"), ("tangents", "tangent")];
+    fields.iter().fold(e, |e, (item, field)| {
+        e.named(item, index, &format!("{at}.{field}"))
+    })
+}
+
 impl ContactDefaults {
     /// These values where the document gave none of its own (the document's `model`, `mu`,
     /// `mu_s`, `kn`, `kt`, in that order, each overriding `self`'s).
@@ -125,8 +135,8 @@ impl ContactIn {
             .ok_or_else(|| missing(at, field, &format!("a {:?} contact needs it", kind.name())))
     }
 
-    /// The spatial contact (ZQ eqs. 1–4), validated; `index` is its index within its grasp (the
-    /// wrench API names errors `normals[index]`), `at` its place in the document.
+    /// The spatial contact (ZQ eqs. 1–4), validated; `index` is its index within its grasp, `at`
+    /// its place in the document, which names its errors (`contacts[2].normal has norm 0`).
     pub fn spatial(&self, index: usize, at: &str, d: &ContactDefaults) -> Result<SpatialContact> {
         let kind = self.kind(at, d)?;
         let (point, normal) = self.position::<3>(at)?;
@@ -146,6 +156,7 @@ impl ContactIn {
             None => None,
         };
         SpatialContact::new_indexed(index, point, normal, kind.spatial_model(mu, mu_s), tangent)
+            .map_err(|e| in_document(e, index, at))
     }
 
     /// The planar contact (FPC or PCwF), validated (see [`ContactIn::spatial`]). A planar
@@ -177,6 +188,7 @@ impl ContactIn {
             e => e,
         })?;
         PlanarContact::new_indexed(index, point, normal, model)
+            .map_err(|e| in_document(e, index, at))
     }
 
     /// The linear springs `(k_n, k_t)` of the contact: its own, else the document's.

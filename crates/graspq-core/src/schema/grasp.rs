@@ -65,11 +65,15 @@ impl GraspDoc {
         self.torque_origin.is_some() || self.length_scale.is_some()
     }
 
-    /// The grasp, validated: contacts (errors name `contacts[i]` and, from the wrench API,
-    /// `normals[i]`, ...), the torque origin's length, the grasp as a whole.
+    /// The grasp, validated: contacts (errors name `contacts[i]` and its fields,
+    /// `contacts[i].normal`), the torque origin's length, the number of contacts the form of
+    /// `G_i` needs ([`crate::wrench::check_contact_count`]), the grasp as a whole.
     pub fn grasp(&self) -> Result<AnyGrasp> {
-        crate::wrench::check_contact_count(self.contacts.len(), !self.is_classic())?;
-        let first = &self.contacts[0];
+        // No contacts, then each contact, then whether their number suits the form of G_i.
+        let invariant = !self.is_classic();
+        let Some(first) = self.contacts.first() else {
+            return Err(crate::wrench::check_contact_count(0, invariant).unwrap_err());
+        };
         let dim = first.dim();
         if dim != 2 && dim != 3 {
             return Err(shape("contacts[0].point", "(2,) or (3,)", dim));
@@ -90,6 +94,7 @@ impl GraspDoc {
             let contacts = (self.contacts.iter().enumerate())
                 .map(|(i, c)| c.spatial(i, &at(i), &d))
                 .collect::<Result<Vec<_>>>()?;
+            crate::wrench::check_contact_count(contacts.len(), invariant)?;
             AnyGrasp::Spatial(SpatialGrasp::new(
                 contacts,
                 TorqueFrame::from_options(origin, length),
@@ -98,6 +103,7 @@ impl GraspDoc {
             let contacts = (self.contacts.iter().enumerate())
                 .map(|(i, c)| c.planar(i, &at(i), &d))
                 .collect::<Result<Vec<_>>>()?;
+            crate::wrench::check_contact_count(contacts.len(), invariant)?;
             AnyGrasp::Planar(PlanarGrasp::new(
                 contacts,
                 TorqueFrame::from_options(origin, length),

@@ -53,8 +53,8 @@ impl ScoreDoc {
     }
 
     /// The contacts of every grasp, validated. Errors name the contact as the document does:
-    /// `contacts[i]` and `normals[i]` for one grasp, `grasps[g][i]` and `normals[g, i]`
-    /// ([`GraspqError::InGrasp`]) for many.
+    /// `contacts[i]` (`contacts[i].normal`) for one grasp, `grasps[g][i]` (`grasps[g][i].normal`)
+    /// for many; other errors of grasp `g` are [`GraspqError::InGrasp`].
     pub fn grasps(&self) -> Result<Vec<Vec<SpatialContact>>> {
         let d = self.defaults();
         let build = |contacts: &[ContactIn], at: &dyn Fn(usize) -> String| {
@@ -69,6 +69,7 @@ impl ScoreDoc {
                     build(c, &|i| format!("grasps[{k}][{i}]")).map_err(|e| match e {
                         // already named by its place in the document
                         e @ (GraspqError::Parse { .. }
+                        | GraspqError::Named { .. }
                         | GraspqError::Shape { .. }
                         | GraspqError::UnknownName { .. }) => e,
                         e => e.in_grasp(k),

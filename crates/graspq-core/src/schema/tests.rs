@@ -173,7 +173,7 @@ fn many_grasps_name_their_contacts_by_grasp() {
     };
     assert_eq!(
         doc.grasps().unwrap_err().to_string(),
-        "normals[1, 1] has norm 0; expected a unit vector (tolerance 1e-6)"
+        "grasps[1][1].normal has norm 0; expected a unit vector (tolerance 1e-6)"
     );
     let mut own = antipodal();
     own[0].kt = Some(2.0);

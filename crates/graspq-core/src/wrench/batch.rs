@@ -74,7 +74,7 @@ fn broadcast<'v>(
     match v.len() {
         1 => Ok(Box::new(move |_, _| v[0])),
         n if n == b => Ok(Box::new(move |g, _| v[g])),
-        n if n == b * m => Ok(Box::new(move |g, i| v[g * m + i])),
+        n if Some(n) == b.checked_mul(m) => Ok(Box::new(move |g, i| v[g * m + i])),
         n => Err(GraspqError::Shape {
             item: item.into(),
             expected: format!("a scalar, ({b},) or ({b}, {m})"),
@@ -194,7 +194,8 @@ pub(crate) fn batch_builder<'s>(
     if let Cone::Linearised { edges } = spec.options.cone {
         Cone::linearised(edges)?;
     }
-    let n = b * m * dim;
+    // Sizes beyond `usize` cannot match any slice: `usize::MAX` stands for them.
+    let n = b.checked_mul(m).and_then(|k| k.checked_mul(dim)).unwrap_or(usize::MAX);
     shape("points", spec.points.len(), n, format!("({b}, {m}, {dim})"))?;
     shape(
         "normals",
@@ -203,7 +204,8 @@ pub(crate) fn batch_builder<'s>(
         format!("({b}, {m}, {dim})"),
     )?;
     if let Some(t) = spec.tangents {
-        shape("tangents", t.len(), b * m * 3, format!("({b}, {m}, 3)"))?;
+        let n3 = b.checked_mul(m).and_then(|k| k.checked_mul(3)).unwrap_or(usize::MAX);
+        shape("tangents", t.len(), n3, format!("({b}, {m}, 3)"))?;
     }
     if let Some(o) = spec.torque_origin {
         shape("torque_origin", o.len(), dim, format!("({dim},)"))?;
@@ -349,4 +351,45 @@ pub(crate) fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
     }
     pools.push((threads, pool.clone()));
     Some(pool)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec<'a>(b: usize, m: usize, p: &'a [f64], mu: &'a [f64]) -> BatchSpec<'a> {
+        BatchSpec {
+            dim: 3,
+            grasps: b,
+            contacts: m,
+            points: p,
+            normals: p,
+            tangents: None,
+            mu,
+            mu_s: &[0.0],
+            contact: ContactKind::Pcwf,
+            torque_origin: None,
+            length_scale: None,
+            criterion: Criterion::W1,
+            options: DistanceOptions::default(),
+        }
+    }
+
+    #[test]
+    fn counts_whose_arrays_cannot_exist_are_shape_errors_not_overflows() {
+        let p = [0.0; 6];
+        let e = distance_batch(&spec(usize::MAX / 2, 2, &p, &[0.5]), None).unwrap_err();
+        assert_eq!(e.kind(), "Shape");
+        assert!(e.to_string().starts_with("points has shape 6 values"), "{e}");
+    }
+
+    #[test]
+    fn a_batch_of_single_contacts_says_what_the_invariant_form_needs() {
+        let p = [1.0, 0.0, 0.0];
+        let e = distance_batch(&spec(1, 1, &p, &[0.5]), None).unwrap_err();
+        assert_eq!(e.kind(), "Degenerate");
+        assert!(e.to_string().contains("at least 2 contacts"), "{e}");
+        let e = distance_batch(&spec(1, 0, &[], &[0.5]), None).unwrap_err();
+        assert_eq!(e.to_string(), "contacts is empty: at least 2 needed");
+    }
 }

@@ -201,3 +201,53 @@ macro_rules! grasp_api {
 
 grasp_api!(SpatialGrasp, 6);
 grasp_api!(PlanarGrasp, 3);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wrench::{SpatialContact, SpatialGrasp, TorqueFrame};
+    use nalgebra::Vector3;
+
+    fn ring(m: usize) -> SpatialGrasp {
+        let cs = (0..m)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / m as f64;
+                let p = Vector3::new(a.cos(), a.sin(), 0.0);
+                SpatialContact::pcwf(p, -p, 0.5).unwrap()
+            })
+            .collect();
+        SpatialGrasp::new(cs, TorqueFrame::Invariant).unwrap()
+    }
+
+    #[test]
+    fn the_subset_enumeration_beyond_its_limit_is_a_resource_limit() {
+        let u = SVector::<f64, 6>::new(1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        assert!(ring(20).q_wm_enumerated(&u, Cone::Exact).is_ok());
+        let e = ring(21).q_wm_enumerated(&u, Cone::Exact).unwrap_err();
+        assert_eq!(e.kind(), "ResourceLimit");
+        assert_eq!(
+            e.to_string(),
+            "contacts = 21 exceeds the limit of 20: the enumeration of W_c^M would visit \
+             2^21 - 1 = 2097151 subsets"
+        );
+    }
+
+    #[test]
+    fn what_a_grasp_needs_is_said() {
+        let e = check_contact_count(0, true).unwrap_err();
+        assert_eq!(e.to_string(), "contacts is empty: at least 2 needed");
+        let e = check_contact_count(0, false).unwrap_err();
+        assert_eq!(e.to_string(), "contacts is empty: at least 1 needed");
+        let e = check_contact_count(1, true).unwrap_err();
+        assert_eq!(e.kind(), "Degenerate");
+        assert_eq!(
+            e.to_string(),
+            "contacts is degenerate: a single contact has no invariant torque scale: R (ZQ eq. \
+             32) is the mean distance of the contacts from their centroid, so the invariant form \
+             needs at least 2 contacts at distinct points (give torque_origin or length_scale \
+             for the classic form, which takes one)"
+        );
+        assert!(check_contact_count(1, false).is_ok());
+        assert!(check_contact_count(2, true).is_ok());
+    }
+}

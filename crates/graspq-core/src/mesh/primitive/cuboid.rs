@@ -98,8 +98,14 @@ impl Surface for Cuboid {
         // Each face is a (res × res) grid; shared edge vertices are welded by Mesh::new.
         let res = resolution.max(1);
         let h = self.half_extents;
-        let mut v = Vec::new();
-        let mut f = Vec::new();
+        let (faces, vertices) = (12 * res * res, 6 * (res + 1) * (res + 1));
+        crate::mesh::triangle_mesh::probe_mesh(
+            faces,
+            vertices,
+            super::surface::GENERATOR_BYTES_PER_FACE,
+        )?;
+        let mut v = crate::alloc::with_capacity("vertices", vertices)?;
+        let mut f = crate::alloc::with_capacity("faces", faces)?;
         for face in 0..6 {
             let (k, s) = Cuboid::face_axis(face);
             let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);

@@ -97,7 +97,13 @@ impl Surface for Cylinder {
         let nrings = ((y1 - y0) / (TAU * a.max(b) / nb as f64))
             .ceil()
             .clamp(1.0, 4096.0) as usize;
-        let mut v = Vec::new();
+        let (faces, vertices) = (2 * nrings * nb + 2 * nb, (nrings + 1) * nb + 2);
+        crate::mesh::triangle_mesh::probe_mesh(
+            faces,
+            vertices,
+            super::surface::GENERATOR_BYTES_PER_FACE,
+        )?;
+        let mut v = crate::alloc::with_capacity("vertices", vertices)?;
         for i in 0..=nrings {
             let y = y0 + (y1 - y0) * i as f64 / nrings as f64;
             for j in 0..nb {
@@ -110,7 +116,7 @@ impl Surface for Cylinder {
         let c1 = v.len();
         v.push(Vector3::new(0.0, y1, 0.0));
         let idx = |i: usize, j: usize| i * nb + j % nb;
-        let mut f = Vec::new();
+        let mut f = crate::alloc::with_capacity("faces", faces)?;
         for i in 0..nrings {
             for j in 0..nb {
                 f.push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);

@@ -1,6 +1,9 @@
 //! Ellipsoid `r = c + R (a cos α cos β, b cos α sin β, c sin α)` (ZQ Example 2, surface `S3`)
 //! with its inward normal, tangents `o = ∂r/∂α / ‖∂r/∂α‖`, `t = n × o`, and their gradients.
-use super::surface::{Surface, check_params, check_point, check_positive, d_normalized, place};
+use super::surface::{
+    GENERATOR_BYTES_PER_FACE, Surface, check_params, check_point, check_positive, d_normalized,
+    place,
+};
 use crate::Result;
 use crate::mesh::frame::{ContactFrame, FrameGradient};
 use crate::mesh::triangle_mesh::Mesh;
@@ -88,17 +91,21 @@ impl Surface for Ellipsoid {
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
         super::surface::check_resolution(resolution, 3)?;
         let map = |p: Vector3<f64>| self.center + self.rotation * p.component_mul(&self.semi_axes);
-        let (v, f) = uv_sphere(resolution);
+        let (v, f) = uv_sphere(resolution)?;
         Mesh::new(v.into_iter().map(map).collect(), f)
     }
 }
 
 /// A unit UV sphere: `nlat = max(resolution, 3)` latitude bands, `2·nlat` longitudes, outward
-/// oriented; vertices as vectors.
-pub(crate) fn uv_sphere(resolution: usize) -> (Vec<Vector3<f64>>, Vec<[usize; 3]>) {
+/// oriented; vertices as vectors. The mesh's memory is probed first
+/// ([`crate::mesh::triangle_mesh::probe_mesh`]).
+pub(crate) fn uv_sphere(resolution: usize) -> Result<(Vec<Vector3<f64>>, Vec<[usize; 3]>)> {
     let nlat = resolution.max(3);
     let nlon = 2 * nlat;
-    let mut v = vec![Vector3::new(0.0, 0.0, -1.0)];
+    let (faces, vertices) = (2 * nlon * (nlat - 1), 2 + nlon * (nlat - 1));
+    crate::mesh::triangle_mesh::probe_mesh(faces, vertices, GENERATOR_BYTES_PER_FACE)?;
+    let mut v = crate::alloc::with_capacity("vertices", vertices)?;
+    v.push(Vector3::new(0.0, 0.0, -1.0));
     for i in 1..nlat {
         let alpha = -FRAC_PI_2 + PI * i as f64 / nlat as f64;
         for j in 0..nlon {
@@ -113,7 +120,7 @@ pub(crate) fn uv_sphere(resolution: usize) -> (Vec<Vector3<f64>>, Vec<[usize; 3]
     v.push(Vector3::new(0.0, 0.0, 1.0));
     let top = v.len() - 1;
     let ring = |i: usize, j: usize| 1 + (i - 1) * nlon + j % nlon;
-    let mut f = Vec::new();
+    let mut f = crate::alloc::with_capacity("faces", faces)?;
     for j in 0..nlon {
         f.push([0, ring(1, j + 1), ring(1, j)]);
         f.push([top, ring(nlat - 1, j), ring(nlat - 1, j + 1)]);
@@ -124,5 +131,5 @@ pub(crate) fn uv_sphere(resolution: usize) -> (Vec<Vector3<f64>>, Vec<[usize; 3]
             f.push([ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)]);
         }
     }
-    (v, f)
+    Ok((v, f))
 }

@@ -48,7 +48,7 @@ impl Surface for Sphere {
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
         super::surface::check_resolution(resolution, 3)?;
-        let (v, f) = uv_sphere(resolution);
+        let (v, f) = uv_sphere(resolution)?;
         Mesh::new(
             v.into_iter()
                 .map(|p| self.center + p * self.radius)

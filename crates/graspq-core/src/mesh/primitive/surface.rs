@@ -159,6 +159,11 @@ impl Surface for Primitive {
     }
 }
 
+/// Bytes per face of a primitive's own arrays while its mesh is built (its `[usize; 3]` faces,
+/// and its vertices and their placed copy at about one vertex per two faces), added to the
+/// mesh's probe ([`crate::mesh::triangle_mesh::probe_mesh`]).
+pub(crate) const GENERATOR_BYTES_PER_FACE: usize = 48;
+
 impl Primitive {
     /// The smallest `resolution` [`Surface::to_mesh`] accepts: 1 for a box (one square per
     /// face), 3 for the round solids (three segments around).
@@ -187,4 +192,30 @@ pub(crate) fn check_resolution(resolution: usize, min: usize) -> Result<()> {
         let t = 2 * resolution as u128 * resolution as u128;
         format!("the mesh would have about {t} triangles")
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_resolution_below_the_minimum_is_refused_not_clamped() {
+        let sphere = Primitive::Sphere(Sphere::new(Point3::origin(), 1.0).unwrap());
+        for r in 0..3 {
+            let e = sphere.to_mesh(r).unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!("resolution[0] must be >= 3 (got {r})")
+            );
+        }
+        assert!(sphere.to_mesh(3).is_ok());
+        let cuboid =
+            Primitive::Cuboid(Cuboid::new(Point3::origin(), Vector3::new(1.0, 1.0, 1.0)).unwrap());
+        assert_eq!(
+            cuboid.to_mesh(0).unwrap_err().to_string(),
+            "resolution[0] must be >= 1 (got 0)"
+        );
+        assert_eq!(cuboid.to_mesh(1).unwrap().faces().len(), 12);
+        assert_eq!((sphere.min_resolution(), cuboid.min_resolution()), (3, 1));
+    }
 }

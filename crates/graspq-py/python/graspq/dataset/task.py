@@ -121,6 +121,24 @@ def _score(
         values[name][lo:hi] = got[name]
 
 
+def _global_message(message: str, grasp: int, rows: dict[str, npt.NDArray[np.float64]]) -> str:
+    """The message of a grasp that failed alone (a batch of one) with its entries indexed as in
+    the object's whole arrays: ``points[0, 1] is not finite`` of grasp 3 becomes
+    ``points[3, 1, 2] is not finite`` (grasp, contact, coordinate), ``normals[0, 1] has norm 2``
+    becomes ``normals[3, 1] has norm 2``; a ``grasp 0: `` prefix is dropped (the row names the
+    grasp)."""
+    m = re.match(r"^(\w+)\[0, (\d+)\](.*)$", message, re.S)
+    if m is None:
+        return re.sub(r"^grasp 0: ", "", message)
+    item, i, rest = m.group(1), int(m.group(2)), m.group(3)
+    row = rows.get(item)
+    if row is not None and rest.startswith(" is not finite") and i < len(row):
+        bad = np.flatnonzero(~np.isfinite(row[i]))
+        if bad.size:
+            return f"{item}[{grasp}, {i}, {int(bad[0])}]{rest}"
+    return f"{item}[{grasp}, {i}]{rest}"
+
+
 def _table(task: ChunkTask, values: dict[str, Any], valid: dict[str, Any], errors: list[dict[str, Any]]) -> Any:
     import pyarrow as pa  # type: ignore[import-untyped]
 
@@ -193,7 +211,8 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
             errors.append({
                 "object": c.name, "start": c.start, "stop": c.stop, "grasp": c.start + g, "stage": "score",
                 "measures": list(names), "error": type(err).__name__,
-                "message": re.sub(r"^grasp 0: ", "", str(err)),
+                "message": _global_message(str(err), c.start + g, {"points": p[g], "normals": n[g]}
+                                           | ({} if t is None else {"tangents": t[g]})),
             })
     try:
         write_atomic(_table(task, values, valid, errors), c.path)
