@@ -266,7 +266,7 @@ fn score_reads_the_one_contact_schema() {
     )
     .unwrap();
     let err = fails(graspq().args(["mesh", "score"]).arg(&f).arg(&c));
-    assert!(err.contains("normals[1, 0] has norm 0"), "{err}");
+    assert!(err.contains("grasps[1][0].normal has norm 0"), "{err}");
     // mesh score's μ_s defaults to 0: soft fingers need not give it
     std::fs::write(
         &c,
