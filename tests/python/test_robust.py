@@ -46,13 +46,13 @@ def test_negative_and_huge_counts_name_the_argument() -> None:
     assert m.sample_contacts(np.int64(3), seed=2**64 - 1)[0].shape == (3, 3)
     with pytest.raises(gq.OutOfRangeError, match=r"^resolution\[0\] must be >= 3 \(got -4\)$"):
         gq.Sphere([0, 0, 0], 1.0).to_mesh(-4)
-    with pytest.raises(gq.OutOfRangeError, match=r"^fingers\[0\] must be >= 0 \(got -3\)"):
+    with pytest.raises(gq.OutOfRangeError, match=r"^fingers\[0\] must be >= 3 \(got -3\)"):
         gq.optimal_fixture(regular(5), fingers=-3)
     with pytest.raises(gq.OutOfRangeError, match=r"^fingers\[0\] must be 3 or 4 \(got 5\)"):
         gq.optimal_fixture(regular(5), fingers=5)
-    with pytest.raises(gq.OutOfRangeError, match=r"^cone_edges\[0\] must be >= 0"):
+    with pytest.raises(gq.OutOfRangeError, match=r"^cone_edges\[0\] must be >= 3 \(got -8\)$"):
         grasp().distance(cone_edges=-8)
-    with pytest.raises(gq.OutOfRangeError, match=r"^starts\[0\] must be >= 0"):
+    with pytest.raises(gq.OutOfRangeError, match=r"^starts\[0\] must be >= 1 \(got -1\)$"):
         gq.optimize_grasp(m, ["pcwf"] * 2, [[1, 0, 0], [-1, 0, 0]], starts=-1)
 
 

@@ -159,7 +159,8 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(path: &Path, text: &str) -> Re
         // A wrong type or value ("invalid value: integer -1, expected usize") is prefixed with
         // the field it is the value of, as the document spells it (`cone_edges: ...`,
         // `contacts[0].mu: ...`); serde's messages about fields already name them.
-        let names_field = message.starts_with("unknown field") || message.starts_with("missing field");
+        let names_field =
+            message.starts_with("unknown field") || message.starts_with("missing field");
         if e.is_data()
             && !names_field
             && let Some(at) = crate::json_path::path_at(text, e.line(), e.column())

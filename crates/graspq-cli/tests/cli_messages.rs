@@ -56,7 +56,10 @@ fn a_bad_contact_is_named_as_the_document_names_it() {
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
-    assert!(err.contains("at least 2 contacts at distinct points"), "{err}");
+    assert!(
+        err.contains("at least 2 contacts at distinct points"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -81,7 +84,11 @@ fn inline_task_json_is_parsed_as_json() {
         .arg(r#"{"ellipsoid": [[1,0],[0,1],[0,0],[0,0],[0,0],[0,0]]}"#)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["task"][0]["scale"].as_f64().unwrap() > 0.0, "{v}");
 }

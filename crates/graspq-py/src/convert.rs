@@ -50,7 +50,9 @@ pub fn dense(obj: &Bound<'_, PyAny>, item: &str) -> PyResult<Dense> {
         .iter()
         .try_fold(1usize, |n, &k| n.checked_mul(k))
         .ok_or_else(|| {
-            let total = shape.iter().fold(1u128, |n, &k| n.saturating_mul(k as u128));
+            let total = shape
+                .iter()
+                .fold(1u128, |n, &k| n.saturating_mul(k as u128));
             error(graspq_core::alloc::failed::<f64>(item, total))
         })?;
     let data = graspq_core::alloc::collect(item, count, view.iter().copied()).map_err(error)?;
@@ -63,7 +65,10 @@ pub fn result_len<T>(item: &str, dims: &[usize]) -> PyResult<usize> {
     let n = dims
         .iter()
         .try_fold(1usize, |n, &k| n.checked_mul(k))
-        .filter(|n| n.checked_mul(std::mem::size_of::<T>()).is_some_and(|b| b <= isize::MAX as usize));
+        .filter(|n| {
+            n.checked_mul(std::mem::size_of::<T>())
+                .is_some_and(|b| b <= isize::MAX as usize)
+        });
     n.ok_or_else(|| {
         let total = dims.iter().fold(1u128, |n, &k| n.saturating_mul(k as u128));
         error(graspq_core::alloc::failed::<T>(item, total))

@@ -298,7 +298,9 @@ fn optimal_fixture(
     finger_radius: f64,
 ) -> PyResult<PyFixture> {
     let (n, _, v) = rows(vertices, "vertices", &[2])?;
-    let count = py(fx::FingerCount::from_count(fingers.count("fingers")?))?;
+    let count = py(fx::FingerCount::from_count(
+        fingers.count_min("fingers", 3)?,
+    ))?;
     // Before the polygon's O(n²) simplicity check.
     py(graspq_core::limits::check_fixture(
         "vertices",

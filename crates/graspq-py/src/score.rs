@@ -279,7 +279,10 @@ fn score_batch(
         }
         gs::score_batch_checked(&geo, &grasps, &opts, c)
     })?)?;
-    let mut out = py(graspq_core::alloc::with_capacity("score_batch scores", scores.len()))?;
+    let mut out = py(graspq_core::alloc::with_capacity(
+        "score_batch scores",
+        scores.len(),
+    ))?;
     out.extend(scores.iter().map(PyScore::of));
     Ok(PyScoreBatch {
         scores: out,

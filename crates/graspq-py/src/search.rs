@@ -298,7 +298,7 @@ fn optimize_grasp(
     kt: f64,
     local_look: bool,
 ) -> PyResult<PySearchResult> {
-    let starts = starts.count("starts")?;
+    let starts = starts.count_min("starts", 1)?;
     let seed = seed.seed("seed")?;
     let max_iter = max_iter.count("max_iter")?;
     let measure: gs::Measure = py(criterion.parse())?;

@@ -145,7 +145,11 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("graspq-load-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let ply = dir.join("x.PLY");
-        std::fs::write(&ply, "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n").unwrap();
+        std::fs::write(
+            &ply,
+            "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n",
+        )
+        .unwrap();
         let e = Mesh::load(&ply).unwrap_err();
         std::fs::remove_dir_all(&dir).unwrap();
         assert_eq!(

@@ -77,7 +77,9 @@ impl Mesh {
         let mut faces32: Vec<[u32; 3]> = crate::alloc::collect(
             "faces",
             faces.len(),
-            faces.iter().map(|f| [f[0] as u32, f[1] as u32, f[2] as u32]),
+            faces
+                .iter()
+                .map(|f| [f[0] as u32, f[1] as u32, f[2] as u32]),
         )?;
         let (volume, _) = volume_and_centroid(&vertices, &faces32);
         let (lo, hi) = super::validate::bounds(&vertices);

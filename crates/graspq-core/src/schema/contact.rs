@@ -59,7 +59,11 @@ pub struct ContactDefaults {
 /// `tangents[i]`) named as the document names the field: `contacts[i].normal` (`at` is the
 /// contact's path).
 fn in_document(e: GraspqError, index: usize, at: &str) -> GraspqError {
-    let fields = [("points", "point"), ("normals", "normal"), ("tangents", "tangent")];
+    let fields = [
+        ("points", "point"),
+        ("normals", "normal"),
+        ("tangents", "tangent"),
+    ];
     fields.iter().fold(e, |e, (item, field)| {
         e.named(item, index, &format!("{at}.{field}"))
     })

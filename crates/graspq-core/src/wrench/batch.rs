@@ -195,7 +195,10 @@ pub(crate) fn batch_builder<'s>(
         Cone::linearised(edges)?;
     }
     // Sizes beyond `usize` cannot match any slice: `usize::MAX` stands for them.
-    let n = b.checked_mul(m).and_then(|k| k.checked_mul(dim)).unwrap_or(usize::MAX);
+    let n = b
+        .checked_mul(m)
+        .and_then(|k| k.checked_mul(dim))
+        .unwrap_or(usize::MAX);
     shape("points", spec.points.len(), n, format!("({b}, {m}, {dim})"))?;
     shape(
         "normals",
@@ -204,7 +207,10 @@ pub(crate) fn batch_builder<'s>(
         format!("({b}, {m}, {dim})"),
     )?;
     if let Some(t) = spec.tangents {
-        let n3 = b.checked_mul(m).and_then(|k| k.checked_mul(3)).unwrap_or(usize::MAX);
+        let n3 = b
+            .checked_mul(m)
+            .and_then(|k| k.checked_mul(3))
+            .unwrap_or(usize::MAX);
         shape("tangents", t.len(), n3, format!("({b}, {m}, 3)"))?;
     }
     if let Some(o) = spec.torque_origin {
@@ -300,7 +306,10 @@ pub fn distance_batch_with(
     // Every buffer sized by `b` is reserved before any work, fallibly ([`crate::alloc`]).
     let mut out = BatchResult {
         d: alloc::with_capacity("distance_batch d", b)?,
-        u: alloc::with_capacity("distance_batch u", alloc::product::<f64>("distance_batch u", b, wdim)?)?,
+        u: alloc::with_capacity(
+            "distance_batch u",
+            alloc::product::<f64>("distance_batch u", b, wdim)?,
+        )?,
         force_closure: alloc::with_capacity("distance_batch force_closure", b)?,
         wrench_dim: wdim,
     };
@@ -380,7 +389,10 @@ mod tests {
         let p = [0.0; 6];
         let e = distance_batch(&spec(usize::MAX / 2, 2, &p, &[0.5]), None).unwrap_err();
         assert_eq!(e.kind(), "Shape");
-        assert!(e.to_string().starts_with("points has shape 6 values"), "{e}");
+        assert!(
+            e.to_string().starts_with("points has shape 6 values"),
+            "{e}"
+        );
     }
 
     #[test]

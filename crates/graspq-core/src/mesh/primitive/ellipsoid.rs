@@ -96,10 +96,13 @@ impl Surface for Ellipsoid {
     }
 }
 
+/// Vertices and triangles of a generated surface.
+pub(crate) type Soup = (Vec<Vector3<f64>>, Vec<[usize; 3]>);
+
 /// A unit UV sphere: `nlat = max(resolution, 3)` latitude bands, `2·nlat` longitudes, outward
 /// oriented; vertices as vectors. The mesh's memory is probed first
 /// ([`crate::mesh::triangle_mesh::probe_mesh`]).
-pub(crate) fn uv_sphere(resolution: usize) -> Result<(Vec<Vector3<f64>>, Vec<[usize; 3]>)> {
+pub(crate) fn uv_sphere(resolution: usize) -> Result<Soup> {
     let nlat = resolution.max(3);
     let nlon = 2 * nlat;
     let (faces, vertices) = (2 * nlon * (nlat - 1), 2 + nlon * (nlat - 1));
