@@ -298,7 +298,7 @@ impl<'a, 'py> FromPyObject<'a, 'py> for EdgeStiffness {
     type Error = PyErr;
 
     fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        let a = dense(&obj.to_owned())?;
+        let a = dense(&obj.to_owned(), "k")?;
         match a.shape.as_slice() {
             [] | [_] => Ok(EdgeStiffness(a.data)),
             s => Err(shape_error("k", "a scalar or (n,)", s)),
@@ -323,7 +323,7 @@ fn optimal_fixture(
     let (_, _, v) = rows(vertices, "vertices", &[2])?;
     let inputs = FixtureInputs {
         vertices: v,
-        fingers: fingers.count("fingers")?,
+        fingers: fingers.count_min("fingers", 3)?,
         k: k.0,
         f_total,
         finger_radius,

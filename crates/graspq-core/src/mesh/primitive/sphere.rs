@@ -47,8 +47,8 @@ impl Surface for Sphere {
         Ok(place(&self.center, &Rotation3::identity(), f, g))
     }
     fn to_mesh(&self, resolution: usize) -> Result<Mesh> {
-        super::surface::check_resolution(resolution)?;
-        let (v, f) = uv_sphere(resolution);
+        super::surface::check_resolution(resolution, 3)?;
+        let (v, f) = uv_sphere(resolution)?;
         Mesh::new(
             v.into_iter()
                 .map(|p| self.center + p * self.radius)

@@ -159,11 +159,63 @@ impl Surface for Primitive {
     }
 }
 
-/// `resolution` of [`Surface::to_mesh`] within [`crate::limits::MAX_RESOLUTION`].
-pub(crate) fn check_resolution(resolution: usize) -> Result<()> {
+/// Bytes per face of a primitive's own arrays while its mesh is built (its `[usize; 3]` faces,
+/// and its vertices and their placed copy at about one vertex per two faces), added to the
+/// mesh's probe ([`crate::mesh::triangle_mesh::probe_mesh`]).
+pub(crate) const GENERATOR_BYTES_PER_FACE: usize = 48;
+
+impl Primitive {
+    /// The smallest `resolution` [`Surface::to_mesh`] accepts: 1 for a box (one square per
+    /// face), 3 for the round solids (three segments around).
+    pub fn min_resolution(&self) -> usize {
+        match self {
+            Primitive::Cuboid(_) => 1,
+            _ => 3,
+        }
+    }
+}
+
+/// `resolution` of [`Surface::to_mesh`]: at least `min` (3 segments around for the round
+/// solids, 1 per edge for the box; smaller values are refused, not clamped) and within
+/// [`crate::limits::MAX_RESOLUTION`].
+pub(crate) fn check_resolution(resolution: usize, min: usize) -> Result<()> {
+    if resolution < min {
+        return Err(GraspqError::OutOfRange {
+            item: "resolution".into(),
+            index: 0,
+            requirement: format!(">= {min}"),
+            value: resolution as f64,
+        });
+    }
     let max = crate::limits::MAX_RESOLUTION;
     crate::limits::check("resolution", resolution as u128, max as u128, || {
         let t = 2 * resolution as u128 * resolution as u128;
         format!("the mesh would have about {t} triangles")
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_resolution_below_the_minimum_is_refused_not_clamped() {
+        let sphere = Primitive::Sphere(Sphere::new(Point3::origin(), 1.0).unwrap());
+        for r in 0..3 {
+            let e = sphere.to_mesh(r).unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!("resolution[0] must be >= 3 (got {r})")
+            );
+        }
+        assert!(sphere.to_mesh(3).is_ok());
+        let cuboid =
+            Primitive::Cuboid(Cuboid::new(Point3::origin(), Vector3::new(1.0, 1.0, 1.0)).unwrap());
+        assert_eq!(
+            cuboid.to_mesh(0).unwrap_err().to_string(),
+            "resolution[0] must be >= 1 (got 0)"
+        );
+        assert_eq!(cuboid.to_mesh(1).unwrap().faces().len(), 12);
+        assert_eq!((sphere.min_resolution(), cuboid.min_resolution()), (3, 1));
+    }
 }
