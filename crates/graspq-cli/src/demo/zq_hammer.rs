@@ -110,10 +110,12 @@ pub fn run(out: &Path) -> Result<()> {
         t.elapsed().as_secs_f64(),
     )?;
     outln!(
-        "  The paper's values are lower because its inner maximisation over u (fmincon from the 7\n  \
-         simplex vertices) can stop at a local maximum, which under-estimates d; graspq's d is\n  \
-         certified (GJK/EPA bounds). A 9⁴ grid of certified values gives −1.1841 / −2.3389 at\n  \
-         α4 = α5 = 40, β4 = 0, β5 = π; the paper itself took 155 s per trial in Matlab."
+        "  graspq does not reproduce the paper's values, and the gap is unexplained. graspq's d is\n  \
+         certified (GJK/EPA bounds): a 9⁴ grid of certified values gives −1.1841 / −2.3389 at\n  \
+         α4 = α5 = 40, β4 = 0, β5 = π. Checked without closing the gap: SFCl vs SFCe, the unit\n  \
+         of μ_s, the torque frame, the geometry of Fig. 5, and an SQP (fmincon-like) inner\n  \
+         maximisation from the 7 simplex starts, which is within 0.026 of the certified d\n  \
+         everywhere on the hammer (docs/papers.md). The paper took 155 s per trial in Matlab."
     );
     let caption = format!(
         "drawn: the optimum of d(0, W_c^1) = {:.4} (certified; paper {ZQ_HAMMER_PAPER_W1}); the d(0, W_c^M) search reaches {:.4} (paper {ZQ_HAMMER_PAPER_WM})",

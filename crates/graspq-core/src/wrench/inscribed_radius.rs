@@ -3,8 +3,9 @@
 //! ZQ eqs. 36–37).
 //!
 //! For force closure `d(0, W) = −r`, `r = min_{‖ν‖=1} h_W(ν)`, `h_W(ν) = max_{x∈W} νᵀx`. The
-//! problem is nonconvex on the sphere, so a local method can stop at a local optimum (ZQ's seven
-//! simplex starts miss some). Why this method is global:
+//! problem is nonconvex on the sphere, so a local method can stop at a local optimum, and no
+//! choice of starts (ZQ section 4.3 uses the seven vertices of a regular 6-simplex) bounds how far
+//! it then is from the global one. Why this method is global:
 //!
 //! * every vertex of the inner polytope `P` is a support point of `W`, so `P ⊂ W` and the
 //!   smallest facet offset `r_lo = min_F b_F` of `P` (the inradius of `P` about the origin) is a
