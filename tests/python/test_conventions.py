@@ -1,7 +1,7 @@
-"""The one argument convention of graspq's Python API (issue 23, item 11; docs/design.md,
+"""The one argument convention of graspq's Python API (docs/design.md,
 "Arguments"), asserted by introspection so that it cannot regress: the array functions take
-their data positionally and every option by keyword, with the same defaults everywhere, and the
-old positional options still work for one release with a DeprecationWarning."""
+their data positionally and every option by keyword, with the same defaults everywhere; an
+option passed positionally is a TypeError."""
 
 import inspect
 import warnings
@@ -103,20 +103,18 @@ def test_mu_defaults_to_one_half_everywhere():
     assert gq.robust_quality(p[0], n[0], samples=2).mean == d[0]
 
 
-def test_old_positional_options_warn_and_give_the_same_values():
+def test_options_passed_positionally_are_type_errors():
     mesh, p, n = cuboid_batch()
-    with pytest.warns(DeprecationWarning, match=r"distance_batch\(\): passing mu, criterion positionally"):
-        old = gq.distance_batch(p, n, 0.3, "wm")
-    assert np.array_equal(old, gq.distance_batch(p, n, mu=0.3, criterion="wm"))
-    with pytest.warns(DeprecationWarning, match=r"score_batch\(\): passing contact, mu positionally"):
-        s = gq.score_batch(mesh, p, n, "pcwf", 0.3)
-    assert np.array_equal(s.w1, gq.score_batch(mesh, p, n, mu=0.3).w1)
-    with pytest.warns(DeprecationWarning, match="passing mu positionally"):
-        r = gq.robust_quality(p[0], n[0], 0.3, samples=2)
-    assert r.mean == gq.robust_quality(p[0], n[0], mu=0.3, samples=2).mean
-    with pytest.warns(DeprecationWarning, match="passing contact positionally"):
-        m = gq.min_friction_batch(p, n, "pcwf")
-    assert np.array_equal(m, gq.min_friction_batch(p, n), equal_nan=True)
+    with pytest.raises(TypeError, match=r"distance_batch\(\) takes 2 positional arguments \(points, normals\) and 3"):
+        gq.distance_batch(p, n, 0.3)
+    with pytest.raises(TypeError, match=r"score_batch\(\) takes 3 positional arguments \(object, points, normals\)"):
+        gq.score_batch(mesh, p, n, "pcwf")
+    with pytest.raises(TypeError, match="every option is keyword-only"):
+        gq.robust_quality(p[0], n[0], 0.3, samples=2)
+    with pytest.raises(TypeError, match="every option is keyword-only"):
+        gq.min_friction_batch(p, n, "pcwf")
+    with pytest.raises(TypeError, match=r"optimize_grasp\(\) takes 2 positional arguments"):
+        gq.optimize_grasp(mesh, ["pcwf"] * 3, None)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # the keyword forms do not warn
         gq.distance_batch(p, n, mu=0.3)
@@ -125,8 +123,8 @@ def test_old_positional_options_warn_and_give_the_same_values():
 
 def test_bad_calls_raise_type_errors_as_a_python_function_does():
     mesh, p, n = cuboid_batch()
-    with pytest.raises(TypeError, match="multiple values for argument 'mu'"):
-        gq.distance_batch(p, n, 0.3, mu=0.4)
+    with pytest.raises(TypeError, match="multiple values for argument 'points'"):
+        gq.distance_batch(p, n, points=p)
     with pytest.raises(TypeError, match="unexpected keyword argument 'nu'"):
         gq.distance_batch(p, n, nu=0.3)
     with pytest.raises(TypeError, match="takes 2 positional arguments"):

@@ -1,4 +1,4 @@
-"""graspq.dataset (issue 16) against a real 2-process Dask LocalCluster: no mocks.
+"""graspq.dataset against a real 2-process Dask LocalCluster: no mocks.
 
 Every test compares the Parquet output with direct `score_batch` calls, value for value (bit for
 bit: `array_equal`, NaN equal to NaN), and checks that each grasp is present exactly once.

@@ -66,7 +66,7 @@ TRIGGERS: dict[str, tuple[Callable[[Path], object], str]] = {
     ),
     "Io": (lambda t: gq.Mesh.load(t / "missing.stl"), "No such file or directory"),
     "AllocationFailed": (
-        lambda t: gq.distance_batch(np.broadcast_to(np.eye(3)[None], (10**13, 3, 3)), np.eye(3), 0.5),
+        lambda t: gq.distance_batch(np.broadcast_to(np.eye(3)[None], (10**13, 3, 3)), np.eye(3), mu=0.5),
         "cannot allocate 720.0 TB for points (90000000000000 × 8 B)",
     ),
     "Interrupted": (lambda t: interrupt_a_long_fixture(), ""),

@@ -1,4 +1,4 @@
-"""Ray shooting and least contact forces (issue 15, items 1-2) against an independent cvxpy
+"""Ray shooting and least contact forces against an independent cvxpy
 model written here from the raw points and normals (cvxpy is a test-only dependency), plus the
 identities sum f_n = 1/t_w1(-w_ext), max f_n = 1/t_wm(-w_ext) and t(-u*) = -d (run from inside
 tests/python)."""

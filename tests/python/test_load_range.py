@@ -1,4 +1,4 @@
-"""Loads near the float range (issue 23, item 6) through the wheel: rays, contact forces and
+"""Loads near the float range through the wheel: rays, contact forces and
 task scales are unit-consistent from |w| = 1e-300 to 1e300, checked against the same load at
 |w| = 1, and contacts far from the default torque origin are accepted as `distance` accepts them
 (run from inside tests/python)."""

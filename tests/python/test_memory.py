@@ -1,5 +1,5 @@
-"""Requests the system cannot hold raise MemoryError, never abort the interpreter (issue 23,
-item 7; docs/limits.md, "Memory").
+"""Requests the system cannot hold raise MemoryError, never abort the interpreter
+(docs/limits.md, "Memory").
 
 A broadcast view of 10^12 grasps costs numpy a few bytes but 96 TB once copied, more than any
 address space: its copy is refused by the allocator on every machine, so these tests need no
@@ -34,11 +34,11 @@ def test_allocation_failed_is_a_memory_error_not_an_input_error() -> None:
 @pytest.mark.parametrize(
     "call",
     [
-        lambda: gq.distance_batch(huge(P), huge(N), 0.5),
-        lambda: gq.distance_batch(huge(P), huge(N), 0.5, criterion="wm", threads=1),
+        lambda: gq.distance_batch(huge(P), huge(N), mu=0.5),
+        lambda: gq.distance_batch(huge(P), huge(N), mu=0.5, criterion="wm", threads=1),
         lambda: gq.min_friction_batch(huge(P), huge(N)),
         lambda: gq.score_batch(gq.Box([0, 0, 0], [1, 1, 1]).to_mesh(1), huge(P), huge(N)),
-        lambda: gq.robust_quality_batch(huge(P), huge(N), 0.5, samples=2),
+        lambda: gq.robust_quality_batch(huge(P), huge(N), mu=0.5, samples=2),
     ],
     ids=["distance_batch", "distance_batch wm", "min_friction_batch", "score_batch", "robust_quality_batch"],
 )
@@ -49,7 +49,7 @@ def test_a_batch_too_large_to_copy_raises_memory_error_at_once(call) -> None:
     assert str(e.value) == "cannot allocate 96.0 TB for points (12000000000000 × 8 B)"
     assert time.perf_counter() - t0 < 5.0  # refused before any entry is read
     # the interpreter is fine and the same call at a normal size works
-    d = gq.distance_batch(P[None], N[None], 0.5)
+    d = gq.distance_batch(P[None], N[None], mu=0.5)
     assert d.shape == (1,) and d[0] < 0
 
 

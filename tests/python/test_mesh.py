@@ -263,18 +263,22 @@ def test_stiffness_search_on_primitives_uses_the_whole_object():
     assert alone.q is not None and abs(alone.q - sc.q) > 1e-3 * abs(sc.q)
 
 
-def test_results_read_as_dicts_for_one_release_with_a_warning():
+def test_results_are_objects_not_dicts():
+    # dict access was an alias of the attributes in an unreleased version; it is gone
     b = gq.Box([5.0, -3.0, 2.0], [40.0, 15.0, 15.0])
     r, n, _, _ = b.contact(np.array([[2, 0, 30], [3, 0, 30], [4, -25, 0], [5, -25, 0]], dtype=float))
     s = gq.score(b, r, n, mu=0.2)
-    with pytest.warns(DeprecationWarning, match=r'Score\["w1"\] is deprecated.*Score\.w1'):
-        assert s["w1"] == s.w1
-    with pytest.raises(KeyError):
-        s["nope"]  # noqa: B018
-    m = b.to_mesh(2)
-    res = gq.optimize_grasp(m, ["pcwf"] * 3, starts=1, max_iter=1)
-    with pytest.warns(DeprecationWarning):
-        assert res["value"] == res.value and res["history"][0]["value"] == res.history[0].value
+    with pytest.raises(TypeError, match="not subscriptable"):
+        s["w1"]  # noqa: B018
+    res = gq.optimize_grasp(b.to_mesh(2), ["pcwf"] * 3, starts=1, max_iter=1)
+    with pytest.raises(TypeError, match="not subscriptable"):
+        res["value"]  # noqa: B018
+    with pytest.raises(TypeError, match="not subscriptable"):
+        res.history[0]["value"]  # noqa: B018
     row = gq.optimal_fixture([[0, 0], [1, 0], [0.7, 0.6], [0.15, 0.45]], fingers=4).table[0]
-    with pytest.warns(DeprecationWarning):
-        assert row["edges"] == row.edges == [0, 0, 1, 3]
+    assert row.edges == [0, 0, 1, 3]
+    with pytest.raises(TypeError, match="not subscriptable"):
+        row["edges"]  # noqa: B018
+    batch = gq.score_batch(b, r[None], n[None], mu=0.2)
+    with pytest.raises(TypeError, match="not subscriptable"):
+        batch["w1"]  # noqa: B018

@@ -1,4 +1,4 @@
-"""Error messages name things as the caller did (issue 23, item 9): the argument's name, the
+"""Error messages name things as the caller did: the argument's name, the
 index per axis of the array as passed, the real lower bound, the real shape."""
 
 import math
@@ -65,12 +65,12 @@ def test_counts_state_their_real_lower_bound() -> None:
     raises(
         gq.OutOfRangeError,
         "threads[0] must be >= 1 (got -1)",
-        lambda: gq.distance_batch(P[None], -P[None], 0.5, threads=-1),
+        lambda: gq.distance_batch(P[None], -P[None], mu=0.5, threads=-1),
     )
     raises(
         gq.OutOfRangeError,
         "samples[0] must be >= 1 (got -2)",
-        lambda: gq.robust_quality_batch(P[None], -P[None], 0.5, samples=-2),
+        lambda: gq.robust_quality_batch(P[None], -P[None], mu=0.5, samples=-2),
     )
     raises(gq.OutOfRangeError, "cone_edges[0] must be >= 3 (got -1000000000000000000000000000000)", lambda: g.distance(cone_edges=-(10**30)))
 
@@ -88,15 +88,15 @@ def test_a_coefficient_array_is_reported_with_its_real_shape() -> None:
     raises(
         gq.ShapeError,
         "mu has shape (5, 5), expected a scalar, (2,) or (2, 4)",
-        lambda: gq.distance_batch(p, -p, np.full((5, 5), 0.5)),
+        lambda: gq.distance_batch(p, -p, mu=np.full((5, 5), 0.5)),
     )
     raises(
         gq.ShapeError,
         "mu_s has shape (2, 4, 1), expected a scalar, (2,) or (2, 4)",
-        lambda: gq.distance_batch(p, -p, 0.5, contact="sfcl", mu_s=np.full((2, 4, 1), 0.1)),
+        lambda: gq.distance_batch(p, -p, mu=0.5, contact="sfcl", mu_s=np.full((2, 4, 1), 0.1)),
     )
     # the accepted shapes still work
-    assert gq.distance_batch(p, -p, np.full((2, 4), 0.5)).shape == (2,)
+    assert gq.distance_batch(p, -p, mu=np.full((2, 4), 0.5)).shape == (2,)
 
 
 def test_the_subset_enumeration_beyond_its_limit_is_a_resource_limit() -> None:

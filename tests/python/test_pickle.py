@@ -1,4 +1,4 @@
-"""Pickling and copying (issue 23, item 12): every class graspq exports round-trips through
+"""Pickling and copying: every class graspq exports round-trips through
 pickle, copy.copy and copy.deepcopy with every field equal bit for bit, and a result comes back
 from a spawned multiprocessing pool. The test enumerates graspq's classes, so a new class
 without a case here fails it."""

@@ -229,10 +229,6 @@ def test_tol_in_batch_equals_per_grasp_calls():
     p, n = sphere_batch(12, 4)
     for crit in ("w1", "wm"):
         d, u = gq.distance_batch(p, n, mu=0.5, criterion=crit, return_u=True, tol=1e-3)
-        # the old positional order (deprecated for one release): tol came last, after return_u
-        with pytest.warns(DeprecationWarning, match=r"passing mu, criterion, .*, tol positionally"):
-            d_pos = gq.distance_batch(p, n, 0.5, crit, "pcwf", None, None, None, None, None, None, False, 1e-3)
-        np.testing.assert_array_equal(d, d_pos)
         for k in range(12):
             g = gq.Grasp([gq.Contact.pcwf(pi, ni, 0.5) for pi, ni in zip(p[k], n[k])])
             r = g.distance(crit, tol=1e-3)

@@ -235,8 +235,9 @@ mod tests {
         );
         let e = eval(r#"{"contacts": [{"point": [0,0], "normal": [0,0], "kn": 1}], "vertices": [[0,0],[1,0]]}"#).unwrap_err();
         assert!(e.to_string().contains("normals[0]"), "{e}");
-        let e = eval(r#"{"contacts": [{"p": [0,0], "n": [0,1]}], "vertices": [[0,0],[1,0]]}"#)
-            .unwrap_err();
+        let e =
+            eval(r#"{"contacts": [{"point": [0,0], "normal": [0,1]}], "vertices": [[0,0],[1,0]]}"#)
+                .unwrap_err();
         assert_eq!(
             e.to_string(),
             "k.json: cannot parse contacts[0]: kn is missing: the stiffness model needs a normal spring"
@@ -244,6 +245,20 @@ mod tests {
         let e = eval(r#"{"stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [], "extra": 1}"#)
             .unwrap_err();
         assert!(e.to_string().contains("unknown field `extra`"), "{e}");
+        // no short names: `p`, `n` and a top-level `contact` are unknown fields, not aliases
+        let e =
+            eval(r#"{"contacts": [{"p": [0,0], "normal": [0,1], "kn": 1}], "vertices": [[0,0]]}"#)
+                .unwrap_err();
+        assert!(e.to_string().contains("unknown field `p`"), "{e}");
+        let e =
+            eval(r#"{"contacts": [{"point": [0,0], "n": [0,1], "kn": 1}], "vertices": [[0,0]]}"#)
+                .unwrap_err();
+        assert!(e.to_string().contains("unknown field `n`"), "{e}");
+        let e = eval(
+            r#"{"contact": "pcwf", "stiffness": [[1,0,0],[0,1,0],[0,0,1]], "vertices": [[0,0]]}"#,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("unknown field `contact`"), "{e}");
     }
 
     #[test]

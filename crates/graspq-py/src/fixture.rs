@@ -2,7 +2,6 @@
 //! search runs with the GIL released, on all cores, and Ctrl-C interrupts it.
 use crate::convert::{Int, dense, points_of, rows, shape_error, stack, vec1};
 use crate::errors::py;
-use crate::legacy::deprecated_item;
 use crate::run::interruptible;
 use graspq_core::fixture::{self as fx, Fixture, FixtureFinger};
 use graspq_core::geometry::Polygon;
@@ -210,19 +209,6 @@ struct PyFixtureRow {
     source: (Arc<FixtureInputs>, usize),
 }
 
-/// The field names of `FixtureRow` (the keys of the dicts `table` returned before).
-const ROW_KEYS: &[&str] = &[
-    "edges",
-    "q",
-    "status",
-    "sigma_min",
-    "mu_eq",
-    "q_upper",
-    "center",
-    "points",
-    "intervals",
-];
-
 #[pymethods]
 impl PyFixtureRow {
     /// The edge of each finger (an edge appears twice when two fingers share it).
@@ -276,10 +262,6 @@ impl PyFixtureRow {
     #[getter]
     fn intervals(&self) -> Vec<(f64, f64)> {
         self.inner.intervals.clone()
-    }
-    /// `row["q"]`, deprecated: use the attribute `row.q` (removed in the next release).
-    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        deprecated_item(slf.as_any(), "FixtureRow", key, ROW_KEYS)
     }
     fn __repr__(&self) -> String {
         format!(

@@ -12,7 +12,6 @@ mod errors;
 mod fixture;
 mod forces;
 mod friction;
-mod legacy;
 mod mesh;
 mod pickle;
 mod primitive;

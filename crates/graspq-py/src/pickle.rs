@@ -1,4 +1,4 @@
-//! Pickling and `copy` of every graspq class (issue 23, item 12): results come back from a
+//! Pickling and `copy` of every graspq class: results come back from a
 //! `multiprocessing` pool or a Dask task as objects, and a notebook can cache them.
 //!
 //! Each class's `__reduce__` returns `(graspq._pickle._rebuild, (name, state))`: `name` is the

@@ -3,7 +3,6 @@
 //! (`graspq.score_batch` → `ScoreBatch`).
 use crate::convert::{Int, dense, opt_count, rows, shape_error, vec1};
 use crate::errors::py;
-use crate::legacy::deprecated_item;
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
@@ -95,9 +94,6 @@ pub struct PyScore {
     q: Option<f64>,
 }
 
-/// The field names of `Score` (and of the dict `score` returned before).
-const SCORE_KEYS: &[&str] = &["w1", "wm", "force_closure", "w1_graspit", "wm_graspit", "q"];
-
 impl PyScore {
     fn of(s: &gs::GraspScore) -> Self {
         let (inv, gi) = (s.invariant.as_ref(), s.graspit.as_ref());
@@ -114,11 +110,6 @@ impl PyScore {
 
 #[pymethods]
 impl PyScore {
-    /// `score["w1"]`, deprecated: use the attribute `score.w1` (removed in the next release).
-    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        deprecated_item(slf.as_any(), "Score", key, SCORE_KEYS)
-    }
-
     fn __repr__(&self) -> String {
         format!(
             "Score(w1={}, wm={}, force_closure={}, w1_graspit={}, wm_graspit={}, q={})",
@@ -185,10 +176,6 @@ impl PyScoreBatch {
     /// The number of grasps `B`.
     fn __len__(&self) -> usize {
         self.scores.len()
-    }
-    /// `batch["w1"]`, deprecated: use the attribute `batch.w1` (removed in the next release).
-    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        deprecated_item(slf.as_any(), "ScoreBatch", key, SCORE_KEYS)
     }
     fn __repr__(&self) -> String {
         format!("ScoreBatch(grasps={})", self.scores.len())

@@ -4,7 +4,6 @@
 //! released, on all cores, and Ctrl-C interrupts it.
 use crate::convert::{Int, points_of, rows, stack, vec1, vector};
 use crate::errors::py;
-use crate::legacy::deprecated_item;
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
@@ -20,18 +19,6 @@ use pyo3::types::PyList;
 pub struct PyTrial {
     inner: gs::Trial,
 }
-
-/// The field names of `Trial` (the keys of the dicts `optimize_grasp` returned before).
-const TRIAL_KEYS: &[&str] = &[
-    "start",
-    "start_value",
-    "params",
-    "value",
-    "evaluations",
-    "screened",
-    "local_looks",
-    "iterations",
-];
 
 #[pymethods]
 impl PyTrial {
@@ -76,11 +63,6 @@ impl PyTrial {
     #[getter]
     fn iterations(&self) -> usize {
         self.inner.iterations
-    }
-    /// `trial["value"]`, deprecated: use the attribute `trial.value` (removed in the next
-    /// release).
-    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        deprecated_item(slf.as_any(), "Trial", key, TRIAL_KEYS)
     }
     fn __repr__(&self) -> String {
         let t = &self.inner;
@@ -131,9 +113,6 @@ fn save(path: Option<std::path::PathBuf>, text: &str) -> PyResult<()> {
     Ok(())
 }
 
-/// The field names of `SearchResult` (the keys of the dict `optimize_grasp` returned before).
-const RESULT_KEYS: &[&str] = &["value", "params", "points", "normals", "best", "history"];
-
 #[pymethods]
 impl PySearchResult {
     /// The best value: `d` (ZQ eq. 36 or 37), or `−Q` (LBR Definition 2).
@@ -168,11 +147,6 @@ impl PySearchResult {
             .map(|t| Py::new(py_, PyTrial { inner: t.clone() }))
             .collect::<PyResult<Vec<_>>>()?;
         PyList::new(py_, trials)
-    }
-    /// `result["value"]`, deprecated: use the attribute `result.value` (removed in the next
-    /// release).
-    fn __getitem__<'py>(slf: &Bound<'py, Self>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        deprecated_item(slf.as_any(), "SearchResult", key, RESULT_KEYS)
     }
     /// The best grasp in front, top and side views as an SVG document: each body's outline,
     /// the contacts, their inward normals and friction cones (half-angle `atan μ`, ZQ eq. 2);

@@ -12,11 +12,9 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactIn {
-    /// The contact position, `[x, y]` (planar) or `[x, y, z]` (spatial). Also read as `p`.
-    #[serde(alias = "p")]
+    /// The contact position, `[x, y]` (planar) or `[x, y, z]` (spatial).
     pub point: Vec<f64>,
-    /// The unit inward normal, as many coordinates as `point`. Also read as `n`.
-    #[serde(alias = "n")]
+    /// The unit inward normal, as many coordinates as `point`.
     pub normal: Vec<f64>,
     /// The contact model: `"fpc"`, `"pcwf"`, `"sfcl"` or `"sfce"` (planar: `"fpc"`, `"pcwf"`).
     #[serde(default)]

@@ -11,8 +11,8 @@ use serde::Deserialize;
 pub struct GraspDoc {
     /// The contacts, all planar or all spatial (the first decides).
     pub contacts: Vec<ContactIn>,
-    /// Every contact's model unless it gives its own (`contact` is read as `model`).
-    #[serde(default, alias = "contact")]
+    /// Every contact's model unless it gives its own.
+    #[serde(default)]
     pub model: Option<String>,
     /// Every contact's `μ` unless it gives its own.
     #[serde(default)]

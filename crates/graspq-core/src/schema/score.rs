@@ -15,9 +15,8 @@ pub struct ScoreDoc {
     /// Many grasps of the same object.
     #[serde(default)]
     pub grasps: Option<Vec<Vec<ContactIn>>>,
-    /// Every contact's model unless it gives its own (default `"pcwf"`; `contact` is read as
-    /// `model`).
-    #[serde(default, alias = "contact")]
+    /// Every contact's model unless it gives its own (default `"pcwf"`).
+    #[serde(default)]
     pub model: Option<String>,
     /// Every contact's `μ` unless it gives its own (default 0.5).
     #[serde(default)]

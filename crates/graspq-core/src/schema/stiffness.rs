@@ -26,7 +26,7 @@ pub struct StiffnessDoc {
     /// The object's (hull) vertices, in the frame of `K`: `ρ_max` is taken over them (eqs. 8–9).
     pub vertices: Vec<Vec<f64>>,
     /// Not used by the stiffness model (a friction law), accepted as in every document.
-    #[serde(default, alias = "contact")]
+    #[serde(default)]
     pub model: Option<String>,
     /// Not used by the stiffness model, accepted as in every document.
     #[serde(default)]

@@ -17,10 +17,6 @@ use nalgebra::{Vector2, Vector3};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
-/// The old name of [`ContactKind`] (the kind of contact model shared by a batch).
-#[deprecated(since = "0.1.0", note = "renamed ContactKind (wrench::names)")]
-pub type BatchContact = ContactKind;
-
 /// A batch of grasps with `contacts` contacts each (flat row-major arrays).
 #[derive(Debug, Clone, Copy)]
 pub struct BatchSpec<'a> {

@@ -67,8 +67,6 @@ pub mod task_scale;
 pub mod zq_cuboid;
 
 pub use aggregate::{Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated};
-#[allow(deprecated)]
-pub use batch::BatchContact;
 pub use batch::{BatchSpec, check_threads, distance_batch, distance_batch_with, on_threads};
 pub use classic::ClassicMetrics;
 pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};

@@ -69,33 +69,15 @@ from ._graspq import (
 from ._keywords import keyword_options
 
 # One convention (docs/design.md, "Arguments"): the data positional, every option keyword-only,
-# mu = 0.5 and mu_s = 0.0 by default; the old positional options work, deprecated, for a release.
-distance_batch = keyword_options(
-    _graspq.distance_batch,
-    ("points", "normals"),
-    ("mu", "criterion", "contact", "mu_s", "torque_origin", "length_scale", "cone_edges", "threads",
-     "tangents", "return_u", "tol", "threshold"),
-)
-min_friction_batch = keyword_options(
-    _graspq.min_friction_batch, ("points", "normals"), ("contact", "mu_s", "threads")
-)
-_ROBUST_ORDER = (
-    "mu", "criterion", "contact", "mu_s", "position_sigma", "normal_sigma", "mu_sigma", "samples", "seed",
-    "torque_origin", "length_scale", "object", "tol", "threads",
-)
+# mu = 0.5 and mu_s = 0.0 by default.
+distance_batch = keyword_options(_graspq.distance_batch, ("points", "normals"))
+min_friction_batch = keyword_options(_graspq.min_friction_batch, ("points", "normals"))
 _ROBUST_SHOWN = {"samples": 100, "seed": 0}
-robust_quality = keyword_options(_graspq.robust_quality, ("points", "normals"), _ROBUST_ORDER, _ROBUST_SHOWN)
-robust_quality_batch = keyword_options(
-    _graspq.robust_quality_batch, ("points", "normals"), _ROBUST_ORDER, _ROBUST_SHOWN
-)
-_SCORE_ORDER = ("contact", "mu", "mu_s", "kn", "kt", "stiffness", "tol")
-score = keyword_options(_graspq.score, ("object", "points", "normals"), _SCORE_ORDER)
-score_batch = keyword_options(_graspq.score_batch, ("object", "points", "normals"), _SCORE_ORDER)
-optimize_grasp = keyword_options(
-    _graspq.optimize_grasp,
-    ("object", "contact_types"),
-    ("initial", "bounds", "criterion", "starts", "seed", "mu", "mu_s", "max_iter", "kn", "kt", "local_look"),
-)
+robust_quality = keyword_options(_graspq.robust_quality, ("points", "normals"), _ROBUST_SHOWN)
+robust_quality_batch = keyword_options(_graspq.robust_quality_batch, ("points", "normals"), _ROBUST_SHOWN)
+score = keyword_options(_graspq.score, ("object", "points", "normals"))
+score_batch = keyword_options(_graspq.score_batch, ("object", "points", "normals"))
+optimize_grasp = keyword_options(_graspq.optimize_grasp, ("object", "contact_types"))
 del keyword_options
 
 __all__ = [

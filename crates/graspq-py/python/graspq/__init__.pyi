@@ -5,7 +5,7 @@ from typing import Literal, Optional, Sequence, Union, final, overload
 
 import numpy as np
 import numpy.typing as npt
-from typing_extensions import deprecated, disjoint_base
+from typing_extensions import disjoint_base
 
 __version__: str
 
@@ -329,8 +329,7 @@ class ContactForces:
 
 # The array functions (distance_batch, min_friction_batch, robust_quality[_batch], score[_batch],
 # optimize_grasp) take the object and the contact arrays positionally and every option by keyword
-# (docs/design.md, "Arguments"); options passed positionally in their old order still work for one
-# release, with a DeprecationWarning.
+# (docs/design.md, "Arguments").
 @overload
 def distance_batch(
     points: _ArrayLike,
@@ -474,8 +473,6 @@ class FixtureRow:
     def points(self) -> _NDArrayF: ...
     @property
     def intervals(self) -> list[tuple[float, float]]: ...
-    @deprecated("use the attribute of the same name; removed in the next release")
-    def __getitem__(self, key: str, /) -> object: ...
 
 @final
 class FixtureResult:
@@ -593,8 +590,6 @@ class Score:
     def wm_graspit(self) -> float: ...
     @property
     def q(self) -> Optional[float]: ...
-    @deprecated("use the attribute of the same name; removed in the next release")
-    def __getitem__(self, key: str, /) -> object: ...
 
 @final
 class ScoreBatch:
@@ -612,8 +607,6 @@ class ScoreBatch:
     @property
     def q(self) -> Optional[_NDArrayF]: ...
     def __len__(self, /) -> int: ...
-    @deprecated("use the attribute of the same name; removed in the next release")
-    def __getitem__(self, key: str, /) -> object: ...
 
 @final
 class Trial:
@@ -634,8 +627,6 @@ class Trial:
     def local_looks(self) -> int: ...
     @property
     def iterations(self) -> int: ...
-    @deprecated("use the attribute of the same name; removed in the next release")
-    def __getitem__(self, key: str, /) -> object: ...
 
 @final
 class SearchResult:
@@ -670,8 +661,6 @@ class SearchResult:
     ) -> str:
         """The best grasp as an ASCII PLY scene with a marker and a cone per contact."""
         ...
-    @deprecated("use the attribute of the same name; removed in the next release")
-    def __getitem__(self, key: str, /) -> object: ...
 
 def score(
     object: Union[Mesh, Primitive],

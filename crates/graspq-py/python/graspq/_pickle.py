@@ -1,4 +1,4 @@
-"""The callable every graspq pickle refers to (issue 23, item 12; ``src/pickle.rs``): a plain
+"""The callable every graspq pickle refers to (``src/pickle.rs``): a plain
 Python function, so a pickle names ``graspq._pickle._rebuild`` whatever the extension module's
 own name."""
 

@@ -1,5 +1,5 @@
 """The thread count a task's Rust batches use: the Dask worker's own, so a worker does not run a
-pool of every core of its machine beside the other workers (issue 23, item 13).
+pool of every core of its machine beside the other workers.
 
 A ``LocalCluster(n_workers=2, threads_per_worker=1)`` of the user's own, or ``dask worker
 --nthreads 1`` on a node, gives each task ``threads=1``; ``score_dataset``'s embedded cluster also
