@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""graspq vs cvxpy on one ray and one contact-force solve, same model, same run (issue 15).
+"""graspq vs cvxpy on one ray and one contact-force solve, same model, same run.
 
 For each contact model (fpc, pcwf, sfcl, sfce) it draws seeded 4-contact grasps (points uniform
 on the unit sphere, inward normals, mu = 0.5, mu_s = 0.1; FPC on 4 contacts is never force

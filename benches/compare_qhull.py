@@ -19,7 +19,7 @@ length), and computes
   exact-cone `W_c^1` and `W_c^M` at the default certificate (tol 1e-4) and in audit mode
   (tol 1e-10).
 
-It prints the same-run ratios that issue 14 states its targets in (batch means, one thread),
+It prints the same-run ratios that the speed targets are stated in (batch means, one thread),
 two threads against one, and how often the default's `d` differs from the audit value by more
 than 1e-9 relative. Only a disagreement with qhull fails the run; the targets are reported.
 scipy is a benchmark-only dependency: `pip install scipy` next to the graspq wheel.
@@ -198,7 +198,7 @@ def main():
     sym = symmetric_rows(args)
     times = np.array([tw for _, _, tw in sym])
     worst = min(sym, key=lambda r: r[1] / r[2])
-    print("\nissue 14 targets (same run):")
+    print("\nspeed targets (same run):")
     print(f"  1. exact w1 >= 50x qhull (batch mean): " + ", ".join(f"m={m}: {r:.1f}x" for m, _, r, *_ in rand))
     print(f"  2. symmetric: every grasp >= 5x qhull: worst {worst[0]} at {worst[1] / worst[2]:.2f}x; "
           f"slowest / median = {times.max() / np.median(times):.1f} (target <= 20)")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""graspq.dataset at scale (issue 16): Dask overhead, scaling over worker processes, and the
+"""graspq.dataset at scale: Dask overhead, scaling over worker processes, and the
 per-core rates behind the cost model of docs/dataset.md, all in one run.
 
 It generates a dataset from examples/objects with ``python -m graspq.dataset.generate``'s code

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Two one-thread Dask workers against one, on a cluster made as a user makes it (issue 23,
-item 13): ``LocalCluster(n_workers=n, threads_per_worker=1)`` without ``RAYON_NUM_THREADS``, so
+"""Two one-thread Dask workers against one, on a cluster made as a user makes it:
+``LocalCluster(n_workers=n, threads_per_worker=1)`` without ``RAYON_NUM_THREADS``, so
 only the dataset layer's ``threads=`` (the worker's own thread count) keeps each worker to its
 core. Before the fix, each worker's Rust pool took every core and 2 workers ran 1.04x one on 2
 cores; the target is >= 1.6x. Not a test (timings on a shared machine are not assertions).

@@ -1,4 +1,4 @@
-//! Criterion benches of issue 15's minimal friction `μ*` and robust quality against one
+//! Criterion benches of the minimal friction `μ*` and robust quality against one
 //! distance of the same grasps: 4-contact PCwF grasps (μ = 0.5, points on the unit sphere,
 //! inward normals tilted at random), force closure with a finite `μ*`.
 //!

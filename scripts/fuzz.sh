@@ -5,7 +5,7 @@
 #     bash scripts/fuzz.sh 60
 #
 # CI runs the same harnesses briefly (tests/fuzz.rs: 256 cases per target; the CLI's
-# crates/graspq-cli/tests/cli_fuzz.rs: 24 inputs per command) from a fixed seed. A finding stops
+# crates/graspq-cli/tests/cli/fuzz.rs: 24 inputs per command) from a fixed seed. A finding stops
 # the run with the failing input; proptest keeps it in tests/fuzz.proptest-regressions, which is
 # committed so that every later run tries it first.
 #
@@ -30,9 +30,9 @@ while [ "$SECONDS" -lt "$end" ]; do
     FUZZ_CASES="$cases" PROPTEST_RNG_SEED="$seed" \
         cargo test --release --locked -q --test fuzz
     FUZZ_CASES="$cli_cases" FUZZ_SEED="$seed" \
-        cargo test --release --locked -q -p graspq-cli --test cli_fuzz
+        cargo test --release --locked -q -p graspq-cli --test cli fuzz::
     PROPTEST_CASES="$degenerate_cases" PROPTEST_RNG_SEED="$seed" \
-        cargo test --release --locked -q --test wrench_degenerate
+        cargo test --release --locked -q --test wrench degenerate::
     round=$((round + 1))
     total=$((total + 8 * cases + 6 * (cli_cases + 2) + 8 * degenerate_cases))
 done

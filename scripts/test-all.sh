@@ -16,25 +16,27 @@ export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
 # PROPTEST_RNG_SEED=$RANDOM bash scripts/test-all.sh); failures found that way are kept in
 # tests/*.proptest-regressions and re-run first.
 export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261214}"
-# The fuzz harnesses (tests/fuzz.rs, crates/graspq-cli/tests/cli_fuzz.rs) run a brief seeded pass
+# The fuzz harnesses (tests/fuzz.rs, crates/graspq-cli/tests/cli/fuzz.rs) run a brief seeded pass
 # inside `cargo test` (FUZZ_CASES per target); a long run is `bash scripts/fuzz.sh MINUTES`.
 export FUZZ_CASES="${FUZZ_CASES:-256}"
+# Each stage prints the seconds since the start, so a slow stage shows in the log.
+stage() { echo "== $1 (at ${SECONDS} s)"; }
 
-echo "== cargo fmt --check"
+stage "cargo fmt --check"
 cargo fmt --all --check
-echo "== cargo clippy"
+stage "cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== cargo test (Rust: core, facade integration tests, doctests, CLI end to end)"
+stage "cargo test (Rust: core, facade integration tests, doctests, CLI end to end)"
 cargo test --workspace --locked --exclude graspq-py
 cargo test -p graspq-py --lib --locked
-echo "== cargo run --example (each of examples/*.rs asserts the papers' values)"
+stage "cargo run --example (each of examples/*.rs asserts the papers' values)"
 for example in examples/*.rs; do
     name="$(basename "$example" .rs)"
     echo "-- $name"
     cargo run --locked --quiet --example "$name"
 done
 
-echo "== Python: fresh virtualenv, wheel, pytest, stubtest"
+stage "Python: fresh virtualenv, wheel, pytest, stubtest"
 VENV=target/test-venv
 rm -rf "$VENV"
 python3 -m venv "$VENV"
@@ -49,4 +51,4 @@ rm -rf target/wheels
 # Run from tests/python so no source folder can shadow the installed wheel.
 (cd tests/python && "../../$VENV/bin/python" -m pytest -q -p no:cacheprovider .)
 (cd tests/python && "../../$VENV/bin/python" -m mypy.stubtest graspq --allowlist stubtest-allowlist.txt)
-echo "== all tests passed"
+stage "all tests passed"

@@ -2,7 +2,8 @@
 //! the paper's parameters, C4–C5 soft fingers (linear model, μ = 0.2, μ_s = 0.4 mm) on the
 //! handle, C4 in [40,120]×[0,π], C5 in [40,120]×[π,2π]. The paper's best values (10-iteration
 //! fmincon from random starts): d(0,W_c^1) = −3.0704, d(0,W_c^M) = −8.6342 (N·mm units: the
-//! invariant frame scales forces by R in mm).
+//! invariant frame scales forces by R in mm). graspq does not reproduce them: its certified
+//! optimum is −1.1841 / −2.3389, and the gap is unexplained (docs/papers.md).
 use graspq::grasp_search::{
     ParamContact, SearchCriterion, SearchOptions, contacts_of, evaluate, objective_sensitivity,
     optimize_parametric,
@@ -107,11 +108,11 @@ fn the_grid_optimum_is_the_certified_value_at_the_corner() {
 
 #[test]
 fn zq_example2_hammer_search_reaches_the_grid_optimum() {
-    // The paper's values are lower than any certified value on this problem: ZQ maximised over
-    // u by fmincon from the 7 simplex vertices only, which can stop at a local maximum and so
-    // reports d too negative (at (80, π/2, 80, 3π/2) that gives −1.97 for W1 where the certified
-    // value is −0.26; at (70, 1.1, 95, 4.4) it even reports force closure, −0.25, where d = +1.76).
-    // The searched grasp's certified d must therefore stay above the paper's, and reach the grid.
+    // The paper's values are lower than any certified value on this problem, and the gap is
+    // unexplained (docs/papers.md lists what was checked: SFCl vs SFCe, the unit of μ_s, the
+    // torque frame, the geometry of Fig. 5, an fmincon-like inner maximisation from the seven
+    // simplex starts, which comes within 0.026 of the certified d). The search is held to the
+    // certified grid optimum, not to the paper.
     let h = hammer();
     // W1 from 16 starts; WM (whose certified evaluation is costlier near force closure) from
     // the W1 optimum and 3 more starts — the paper found the same grasp optimal for both.
@@ -278,10 +279,12 @@ fn search_input_errors() {
     );
 }
 
-/// ZQ's inner method: local ascent of `q_W(u)` on the sphere from the 7 vertices of the regular
-/// 6-simplex (section 4.3), keeping the best. It can stop at a local maximum: the value is then
-/// below the true `d` (too negative), which explains the paper's lower hammer values.
-fn zq_seven_start_local_ascent(g: &SpatialGrasp, crit: Criterion) -> f64 {
+/// A monotone projected-gradient ascent of `q_W(u)` on the sphere from the 7 vertices of the
+/// regular 6-simplex (the starts of ZQ section 4.3), keeping the best. This is graspq's own
+/// experiment, not the paper's `fmincon` (an SQP, which on the hammer comes within 0.026 of the
+/// certified `d`): a step is kept only if it raises `q`, so the ascent stalls at the kinks of the
+/// piecewise-smooth objective, below the true `d`. It does not explain the paper's values.
+fn monotone_ascent_from_simplex_starts(g: &SpatialGrasp, crit: Criterion) -> f64 {
     use nalgebra::SVector;
     let s5 = 5f64.sqrt();
     let w0: [[f64; 6]; 7] = [
@@ -322,7 +325,7 @@ fn zq_seven_start_local_ascent(g: &SpatialGrasp, crit: Criterion) -> f64 {
 }
 
 #[test]
-fn seven_start_local_ascent_underestimates_d_on_the_hammer() {
+fn monotone_ascent_from_the_simplex_starts_stalls_at_kinks() {
     let h = hammer();
     let grasp_at = |x4: [f64; 4]| {
         let mut x = initial();
@@ -331,7 +334,7 @@ fn seven_start_local_ascent_underestimates_d_on_the_hammer() {
     };
     let g = grasp_at([80.0, PI / 2.0, 80.0, 1.5 * PI]);
     let certified = g.distance(Criterion::W1);
-    let local = zq_seven_start_local_ascent(&g, Criterion::W1);
+    let local = monotone_ascent_from_simplex_starts(&g, Criterion::W1);
     assert!((certified.d - (-0.2648)).abs() < 1e-3, "{}", certified.d);
     assert!(
         local < certified.d - 1.0,
@@ -342,5 +345,5 @@ fn seven_start_local_ascent_underestimates_d_on_the_hammer() {
     let g = grasp_at([70.0, 1.1, 95.0, 4.4]);
     let certified = g.distance(Criterion::W1);
     assert!(certified.d > 1.7 && !certified.force_closure);
-    assert!(zq_seven_start_local_ascent(&g, Criterion::W1) < 0.0);
+    assert!(monotone_ascent_from_simplex_starts(&g, Criterion::W1) < 0.0);
 }

@@ -14,7 +14,7 @@
 //! * `W_c^1 ⊂ W_c^M ⊂ m·W_c^1`: both criteria agree on force closure.
 //!
 //! The default run draws `CERT_CASES` (default 24) grasps per family; the long sweep is
-//! `CERT_CASES=2000 cargo test --release --test wrench_certificate` (about ten minutes).
+//! `CERT_CASES=2000 cargo test --release --test wrench certificate::` (about ten minutes).
 #![allow(clippy::needless_range_loop)] // fixed-size index loops read like the maths
 use graspq::wrench::*;
 use nalgebra::{Rotation3, Unit, Vector3, Vector6};

@@ -1,4 +1,4 @@
-//! Ray shooting and the least contact forces (graspq issue 15, items 1–2): the identities
+//! Ray shooting and the least contact forces: the identities
 //! `Σ f_n = 1/t_w1(−w_ext)`, `max f_n = 1/t_wm(−w_ext)` and `min_{‖w‖=1} t(w) = −d` (classic
 //! frame about the same point), the balance residual, the exact cones of ZQ eqs. 1–4, frame
 //! invariance and unit scaling, and the input errors.

@@ -1,4 +1,4 @@
-//! Loads across the whole float range (graspq issue 23, item 6): rays, contact forces and task
+//! Loads across the whole float range: rays, contact forces and task
 //! scales are unit-consistent for `‖w‖` from 1e-300 to 1e300,
 //!
 //! * `ray(k·w).t == ray(w).t / k`,

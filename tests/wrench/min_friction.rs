@@ -1,4 +1,4 @@
-//! The minimal friction coefficient `μ*` for force closure (issue 15, capability 4): the bracket
+//! The minimal friction coefficient `μ*` for force closure: the bracket
 //! `FC at μ*(1 + 1e−6)`, `not FC at μ*(1 − 1e−6)` with the distance (ZQ eq. 36) for every
 //! frictional model, spatial and planar; closed forms; `+∞` and `0`; frame and unit invariance;
 //! the batch.

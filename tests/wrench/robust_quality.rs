@@ -1,4 +1,4 @@
-//! Robust quality (issue 15, capability 5): the zero-noise limit, determinism whatever the thread
+//! Robust quality: the zero-noise limit, determinism whatever the thread
 //! count, agreement with an independent sampler written here, the Wilson interval, the batch,
 //! and the errors.
 use graspq::GraspqError;
@@ -190,7 +190,7 @@ fn wilson_interval_matches_known_values() {
 
 #[test]
 fn wilson_interval_contains_its_estimate() {
-    // issue 23 item 8: at p = 1 the rounded formula gave hi = 0.9999999999999998
+    // at p = 1 the rounded formula gave hi = 0.9999999999999998
     for n in 1..=2000usize {
         for k in [0, 1, n / 3, n / 2, n - 1, n] {
             let (lo, hi) = wilson_interval(k, n, WILSON_Z);

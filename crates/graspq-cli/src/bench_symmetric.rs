@@ -156,7 +156,7 @@ pub fn run(options: &w::DistanceOptions, repeats: usize) -> Result<()> {
             }
             let r = last.expect("repeats >= 1");
             let med = median(&mut ms).expect("repeats >= 1");
-            // the summary is over the PCwF set that issue 14's target names
+            // the summary is over the PCwF set that the speed target names
             if crit == w::Criterion::W1 && matches!(model, w::ContactModel::Pcwf { .. }) {
                 w1_ms.push(med);
             }

@@ -7,24 +7,23 @@
 //! number of 4 or more decimals its comment shows; or it is in [`SKIPPED`] with the reason.
 //! A line that is neither fails the test, and so does a [`SKIPPED`] or [`EXPECTED`] entry no
 //! page has any more: the list cannot drift from the pages.
-mod common;
-use common::{Scratch, graspq, scratch};
+use crate::common::{Scratch, graspq, scratch};
 use std::path::{Path, PathBuf};
 
 /// Command lines the docs show that are not run here, and why.
 const SKIPPED: &[(&str, &str)] = &[
     (
         "graspq demo",
-        "every section: slow in a debug build; each section runs below or in cli_fixture.rs, \
-         cli_mesh.rs and cli_pictures.rs",
+        "every section: slow in a debug build; each section runs below or in cli/fixture.rs, \
+         cli/mesh.rs and cli/pictures.rs",
     ),
     (
         "graspq demo --only zq_hammer",
-        "two hammer searches; run with the same assertions by cli_mesh.rs",
+        "two hammer searches; run with the same assertions by cli/mesh.rs",
     ),
     (
         "graspq bench --count 100 --threads 2",
-        "a timing; cli_robust.rs runs `bench` on small counts",
+        "a timing; cli/robust.rs runs `bench` on small counts",
     ),
 ];
 

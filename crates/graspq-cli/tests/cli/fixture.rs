@@ -1,6 +1,5 @@
 //! `graspq fixture` and the LBR fixture part of `graspq demo`, end to end.
-mod common;
-use common::{example, fails, graspq, json, ok, scratch};
+use crate::common::{example, fails, graspq, json, ok, scratch};
 
 #[test]
 fn example4_json_and_svg() {

@@ -5,8 +5,7 @@
 //!
 //! Seeded (`FUZZ_SEED`, default 0) and sized by `FUZZ_CASES` (default 24 per command); a long
 //! run is `scripts/fuzz.sh MINUTES`.
-mod common;
-use common::{example, graspq, scratch};
+use crate::common::{example, graspq, scratch};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde_json::{Value, json};
@@ -175,7 +174,7 @@ fn fixture_json() {
 fn mesh_score_json() {
     let obj = example("objects").join("cuboid.obj");
     let obj = obj.to_str().unwrap();
-    let base = json!({"contact": "pcwf", "mu": 0.5, "contacts": [
+    let base = json!({"model": "pcwf", "mu": 0.5, "contacts": [
         {"point": [1.0, -2.0, 15.5], "normal": [0.0, 0.0, -1.0]},
         {"point": [1.0, -2.0, -14.5], "normal": [0.0, 0.0, 1.0]},
         {"point": [41.0, -2.0, 0.5], "normal": [-1.0, 0.0, 0.0]}]});

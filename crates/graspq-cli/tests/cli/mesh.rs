@@ -1,6 +1,5 @@
 //! `graspq mesh sample|score|search` end to end on the example objects.
-mod common;
-use common::{example, fails, graspq, json, ok, scratch};
+use crate::common::{example, fails, graspq, json, ok, scratch};
 use std::path::PathBuf;
 
 fn object(name: &str) -> PathBuf {
@@ -53,7 +52,7 @@ fn score_reads_contacts_json_and_prints_both_measures() {
     // ZQ Example 1 style: two antipodal couples on the 80×30×30 cuboid.
     std::fs::write(
         &c,
-        r#"{"contact": "pcwf", "mu": 0.2, "contacts": [
+        r#"{"model": "pcwf", "mu": 0.2, "contacts": [
             {"point": [30, 15, 0], "normal": [0, -1, 0]}, {"point": [30, -15, 0], "normal": [0, 1, 0]},
             {"point": [-25, 0, 15], "normal": [0, 0, -1]}, {"point": [-25, 0, -15], "normal": [0, 0, 1]}]}"#,
     )
@@ -149,6 +148,9 @@ fn demo_zq_hammer_searches_both_criteria_to_the_certified_grid_optimum() {
         );
         assert!(row.contains("16 trials"), "{row}");
     }
+    // no claim of reproducing the paper, nor of a cause that the checks did not support
+    assert!(out.contains("the gap is unexplained"), "{out}");
+    assert!(!out.contains("local maximum"), "{out}");
 }
 
 #[test]
@@ -213,7 +215,7 @@ fn score_reads_the_one_contact_schema() {
     let c = dir.join("contacts.json");
     // Top-level defaults and per-contact fields, under either name.
     let four = r#"[
-        {"point": [30, 15, 0], "normal": [0, -1, 0]}, {"p": [30, -15, 0], "n": [0, 1, 0]},
+        {"point": [30, 15, 0], "normal": [0, -1, 0]}, {"point": [30, -15, 0], "normal": [0, 1, 0]},
         {"point": [-25, 0, 15], "normal": [0, 0, -1], "model": "PCWF", "mu": 0.2},
         {"point": [-25, 0, -15], "normal": [0, 0, 1]}]"#;
     std::fs::write(
@@ -230,7 +232,7 @@ fn score_reads_the_one_contact_schema() {
     );
     std::fs::write(
         &c,
-        format!(r#"{{"contact": "pcwf", "mu": 0.2, "grasps": [{four}, {four}]}}"#),
+        format!(r#"{{"model": "pcwf", "mu": 0.2, "grasps": [{four}, {four}]}}"#),
     )
     .unwrap();
     let b = json(

@@ -1,7 +1,6 @@
-//! End to end: the CLI's errors name things as the document and the flags do (issue 23,
-//! item 9; docs/schema.md).
-mod common;
-use common::{example, fails, graspq, scratch};
+//! End to end: the CLI's errors name things as the document and the flags do
+//! (docs/schema.md).
+use crate::common::{example, fails, graspq, scratch};
 
 #[test]
 fn a_value_of_the_wrong_type_is_named_by_its_key_path() {

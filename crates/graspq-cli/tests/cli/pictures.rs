@@ -2,8 +2,7 @@
 //! the CSV's values in colours monotone in them, with every minimum marked at the grid's argmin;
 //! and the hammer grasp found in three views and as a PLY scene whose markers sit on the
 //! contacts the views draw; and `graspq mesh search --svg --ply` draws the grasp it prints.
-mod common;
-use common::{example, graspq, json, ok, scratch};
+use crate::common::{example, graspq, json, ok, scratch};
 use roxmltree::{Document, Node};
 use std::collections::HashMap;
 

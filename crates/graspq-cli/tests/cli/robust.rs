@@ -1,7 +1,6 @@
 //! Issue #12, classes 4, 5 and 7 end to end: closed pipes, full disks, refused counts and
 //! inputs that used to be taken silently. Every failure is one `graspq: …` line, status 2.
-mod common;
-use common::{example, fails, graspq, scratch};
+use crate::common::{example, fails, graspq, scratch};
 use std::io::{BufRead, BufReader};
 use std::process::Stdio;
 
@@ -106,8 +105,8 @@ fn eval_needs_mu_for_frictional_contacts() {
     std::fs::write(
         &f,
         r#"{"contacts": [
-            {"p": [1, 0, 0], "n": [-1, 0, 0], "model": "pcwf", "mu": 0.5},
-            {"p": [-1, 0, 0], "n": [1, 0, 0], "model": "pcwf"}]}"#,
+            {"point": [1, 0, 0], "normal": [-1, 0, 0], "model": "pcwf", "mu": 0.5},
+            {"point": [-1, 0, 0], "normal": [1, 0, 0], "model": "pcwf"}]}"#,
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
@@ -120,7 +119,7 @@ fn eval_needs_mu_for_frictional_contacts() {
     );
     std::fs::write(
         &f,
-        r#"{"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "model": "sfce", "mu": 0.5}]}"#,
+        r#"{"contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0], "model": "sfce", "mu": 0.5}]}"#,
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
@@ -130,7 +129,7 @@ fn eval_needs_mu_for_frictional_contacts() {
     );
     std::fs::write(
         &f,
-        r#"{"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "model": "PCWF2", "mu": 0.5}]}"#,
+        r#"{"contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0], "model": "PCWF2", "mu": 0.5}]}"#,
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
@@ -143,7 +142,7 @@ fn eval_needs_mu_for_frictional_contacts() {
     );
     std::fs::write(
         &f,
-        r#"{"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "model": "fpc"}], "cone_edges": 100000}"#,
+        r#"{"contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0], "model": "fpc"}], "cone_edges": 100000}"#,
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));

@@ -1,6 +1,5 @@
 //! End-to-end tests of `graspq stiffness` and of the LBR Example 1 demo section.
-mod common;
-use common::{example, fails, graspq, json, ok, scratch};
+use crate::common::{example, fails, graspq, json, ok, scratch};
 
 #[test]
 fn pentagon_example_table_and_json() {

@@ -1,6 +1,5 @@
 //! End-to-end tests of `graspq eval` and `graspq bench`.
-mod common;
-use common::{example, fails, graspq, json, ok, scratch};
+use crate::common::{example, fails, graspq, json, ok, scratch};
 
 #[test]
 fn eval_json_reports_both_criteria_exact_and_linearised() {
@@ -49,7 +48,7 @@ fn eval_rejects_bad_input_with_status_2() {
     let f = dir.join("bad.json");
     std::fs::write(
         &f,
-        r#"{"contacts": [{"p": [0,0,0], "n": [0,0,2], "mu": 0.5}]}"#,
+        r#"{"contacts": [{"point": [0,0,0], "normal": [0,0,2], "mu": 0.5}]}"#,
     )
     .unwrap();
     let err = fails(graspq().arg("eval").arg(&f));
@@ -323,7 +322,7 @@ fn eval_reads_the_one_contact_schema() {
     std::fs::write(
         &f,
         r#"{"model": "pcwf", "mu": 0.2, "cone_edges": 4, "contacts": [
-            {"p": [40, 15, 0], "n": [0, -1, 0]}, {"p": [40, -15, 0], "n": [0, 1, 0]},
+            {"point": [40, 15, 0], "normal": [0, -1, 0]}, {"point": [40, -15, 0], "normal": [0, 1, 0]},
             {"point": [-40, 0, 15], "normal": [0, 0, -1]}, {"point": [-40, 0, -15], "normal": [0, 0, 1]}]}"#,
     )
     .unwrap();

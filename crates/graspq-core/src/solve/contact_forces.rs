@@ -1,5 +1,5 @@
 //! Contact forces as second-order cone programs: ray shooting and the balance of an external
-//! wrench (graspq issue 15, items 1–2), solved by clarabel.
+//! wrench, solved by clarabel.
 //!
 //! Each contact `i` has the variables `x_i = (f_n, g, σ)` with tangential force
 //! `f_t = μ (g_1 o + g_2 n × o)` and spin moment `s = μ_s σ`, so that its wrench is

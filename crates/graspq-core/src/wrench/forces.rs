@@ -1,4 +1,4 @@
-//! Ray shooting and minimum contact forces, in the user's units (graspq issue 15, items 1–2).
+//! Ray shooting and minimum contact forces, in the user's units.
 //!
 //! A contact `i` at `r_i` with world force `f_i` and spin moment `s_i` about its normal `n_i`
 //! exerts the wrench `(f_i, (r_i − about) × f_i + s_i n_i)` (ZQ eqs. 5–7 with origin `about`,
@@ -25,7 +25,7 @@
 //! hardly push along, e.g. `t = 7e-6` on a frictionless grasp) is accurate to its `gap`
 //! (`≈ 1e-11`), which is `2e-6` of itself; a change of unit that is not a power of two moves it
 //! within that gap. `contact_forces` of the opposite load gives `1/t` to about `1e-11` of
-//! itself there (`tests/wrench_forces.rs`).
+//! itself there (`tests/wrench/forces.rs`).
 use super::aggregate::Criterion;
 use super::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp};
 use crate::error::{GraspqError, Result};

@@ -1,4 +1,4 @@
-//! The minimal friction coefficient for force closure (issue 15, capability 4):
+//! The minimal friction coefficient for force closure:
 //! `μ* = inf{μ : the grasp is force closure when every frictional contact has friction μ}`,
 //! with `μ_s` held fixed for soft fingers and FPC contacts frictionless. Exact, with a
 //! certified interval `[lower, upper]`, `upper/lower − 1 ≤ 1e−9`.

@@ -1,4 +1,4 @@
-//! Robust quality (issue 15, capability 5): Monte Carlo statistics of the distance `d(0, W)`
+//! Robust quality: Monte Carlo statistics of the distance `d(0, W)`
 //! (ZQ eqs. 36–37) of a grasp under Gaussian perturbations of its contacts, seeded and
 //! reproducible whatever the thread count.
 //!
