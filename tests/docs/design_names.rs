@@ -87,7 +87,7 @@ fn every_file_and_module_design_md_names_exists() {
     }
     let (mut paths, mut modules, mut missing) = (0, 0, Vec::new());
     for name in &names {
-        let name = name.trim_end_matches([',', '.', ';', ':']);
+        let name = name.trim_matches(['(', ')', ',', '.', ';', ':']);
         if is_path_like(name) {
             paths += 1;
             if !names_a_path(&tree, name) {
