@@ -181,7 +181,7 @@ pub enum GraspqError {
     /// A buffer whose size the caller chose (a batch's arrays, samples, a mesh) could not be
     /// allocated: the request was refused by the allocator (or its size overflows), and nothing
     /// was written. Python: `MemoryError` with this message ([`crate::alloc`]).
-    #[error("cannot allocate {} for {item} ({count} × {elem_bytes} B)", crate::limits::bytes(*bytes))]
+    #[error("cannot allocate {} for {item} ({count} × {elem_bytes} B)", human_bytes(*bytes))]
     AllocationFailed {
         /// The buffer, e.g. `"points"`, `"distance_batch results"`, `"samples"`.
         item: String,
@@ -391,6 +391,18 @@ impl GraspqError {
             grasp,
             source: Box::new(self),
         }
+    }
+}
+
+/// `bytes` as a short human figure (`"48.0 GB"`).
+pub(crate) fn human_bytes(bytes: u128) -> String {
+    let b = bytes as f64;
+    match b {
+        b if b >= 1e12 => format!("{:.1} TB", b / 1e12),
+        b if b >= 1e9 => format!("{:.1} GB", b / 1e9),
+        b if b >= 1e6 => format!("{:.1} MB", b / 1e6),
+        b if b >= 1e3 => format!("{:.1} kB", b / 1e3),
+        b => format!("{b} bytes"),
     }
 }
 

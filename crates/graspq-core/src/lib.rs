@@ -24,16 +24,20 @@
 //! Planar and spatial problems are distinct types (`Planar*` / `Spatial*`), never a runtime flag.
 pub mod alloc;
 pub mod control;
+pub mod convex;
+pub mod distance;
 pub mod draw;
 pub mod error;
 pub mod fixture;
 pub mod geometry;
 pub mod grasp_search;
 pub mod limits;
+pub mod load;
 pub mod mesh;
 pub mod schema;
 pub mod solve;
 pub mod stiffness;
 pub mod wrench;
+pub mod wrench_set;
 
 pub use error::{GraspqError, Result};

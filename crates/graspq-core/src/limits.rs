@@ -113,14 +113,7 @@ pub fn check_contacts(contacts: usize) -> Result<()> {
 
 /// `bytes` as a short human figure (`"48.0 GB"`).
 pub fn bytes(bytes: u128) -> String {
-    let b = bytes as f64;
-    match b {
-        b if b >= 1e12 => format!("{:.1} TB", b / 1e12),
-        b if b >= 1e9 => format!("{:.1} GB", b / 1e9),
-        b if b >= 1e6 => format!("{:.1} MB", b / 1e6),
-        b if b >= 1e3 => format!("{:.1} kB", b / 1e3),
-        b => format!("{b} bytes"),
-    }
+    crate::error::human_bytes(bytes)
 }
 
 /// `n` choose `k` (saturating).

@@ -90,7 +90,7 @@ impl SearchOptions {
 /// Distance options used inside searches: a loose certificate (`tol = 1e-3`) and a smaller
 /// iteration cap than a one-off evaluation. The value and the worst direction that drive the
 /// search are still polished to machine precision (the KKT Newton step of
-/// [`crate::wrench::distance`]); the best grasp is re-scored exactly by the caller if needed.
+/// [`crate::distance::certified`]); the best grasp is re-scored exactly by the caller if needed.
 pub fn search_distance_options() -> DistanceOptions {
     DistanceOptions {
         tol: 1e-3,

@@ -6,8 +6,8 @@
 //! including the dependence of the centroid `r0` (eq. 31) and of `R` (eq. 32) on every contact.
 use crate::error::Result;
 use crate::mesh::ContactFrame;
-use crate::wrench::grasp_matrix::frame_scales;
 use crate::wrench::{ContactModel, Criterion, TorqueFrame};
+use crate::wrench_set::grasp_matrix::frame_scales;
 use nalgebra::{SVector, Vector3, Vector4};
 
 /// `∂d/∂r_j`, `∂d/∂n_j`, `∂d/∂o_j`, `∂d/∂t_j` of one contact (the frame's vectors treated as

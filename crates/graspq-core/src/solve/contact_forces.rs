@@ -27,8 +27,8 @@
 //! the returned forces satisfy the cones up to rounding; the equality residual left by the solver
 //! is of the order of its tolerance (1e-10 of `‖w‖`).
 use super::load_scale::{ScaledLoad, exponent, safe_norm, scale_load, times_pow2};
-use crate::wrench::contact::ContactModel;
-use crate::wrench::grasp_matrix::ContactColumns;
+use crate::wrench_set::contact::ContactModel;
+use crate::wrench_set::grasp_matrix::ContactColumns;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
@@ -53,10 +53,10 @@ pub(crate) enum NormalBound {
 
 impl NormalBound {
     /// The bound of a criterion: `Σ f_n ≤ 1` for `W_c^1`, every `f_n ≤ 1` for `W_c^M`.
-    pub(crate) fn of(criterion: crate::wrench::Criterion) -> Self {
+    pub(crate) fn of(criterion: crate::wrench_set::aggregate::Criterion) -> Self {
         match criterion {
-            crate::wrench::Criterion::W1 => NormalBound::Sum,
-            crate::wrench::Criterion::WM => NormalBound::Each,
+            crate::wrench_set::aggregate::Criterion::W1 => NormalBound::Sum,
+            crate::wrench_set::aggregate::Criterion::WM => NormalBound::Each,
         }
     }
 }
@@ -520,7 +520,9 @@ pub(crate) fn balance<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wrench::{PlanarContact, PlanarGrasp, TorqueFrame};
+    use crate::wrench_set::contact::PlanarContact;
+    use crate::wrench_set::grasp_matrix::PlanarGrasp;
+    use crate::wrench_set::grasp_matrix::TorqueFrame;
     use nalgebra::Vector2;
 
     /// Two opposed frictionless fingers on a segment: pushing along +x needs the left finger.

@@ -18,8 +18,8 @@
 //! generator columns, solved by its SVD), and the corrected forces must lie inside their cones with a margin that
 //! exceeds what the remaining rounding residual could need, `‖r'‖/σ_min(M)`.
 use super::maximise::maximise;
-use crate::wrench::contact::ContactModel;
-use crate::wrench::grasp_matrix::ContactColumns;
+use crate::wrench_set::contact::ContactModel;
+use crate::wrench_set::grasp_matrix::ContactColumns;
 use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
 use nalgebra::{DMatrix, DVector};
 
@@ -196,7 +196,9 @@ fn verify<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wrench::{SpatialContact, SpatialGrasp, TorqueFrame};
+    use crate::wrench_set::contact::SpatialContact;
+    use crate::wrench_set::grasp_matrix::SpatialGrasp;
+    use crate::wrench_set::grasp_matrix::TorqueFrame;
     use nalgebra::Vector3;
 
     /// Two soft fingers with normals tilted by `θ` from their line need `μ = tan θ`: a strictly

@@ -10,8 +10,8 @@
 //! of the torque rows by the largest moment arm). The callers scale `W` and `T` to about unit
 //! size first.
 use super::contact_forces::{NormalBound, arm, contact_model, run};
-use crate::wrench::Criterion;
-use crate::wrench::grasp_matrix::ContactColumns;
+use crate::wrench_set::aggregate::Criterion;
+use crate::wrench_set::grasp_matrix::ContactColumns;
 use clarabel::solver::SolverStatus;
 
 /// The maximiser `v` and value `yᵀv` of the SOCP above, or `None` if clarabel stopped without

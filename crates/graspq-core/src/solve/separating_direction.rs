@@ -17,8 +17,8 @@
 //! invariant columns), where the GJK iteration of the distance stops about `1e−8` short near
 //! `μ*`: this is what lets the fractional iteration of `μ*` close to `1e−9`.
 use super::maximise::maximise;
-use crate::wrench::contact::ContactModel;
-use crate::wrench::grasp_matrix::ContactColumns;
+use crate::wrench_set::contact::ContactModel;
+use crate::wrench_set::grasp_matrix::ContactColumns;
 use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
 
 /// One row of `A x + slack = b`: the entries `(column, value)` and `b`.

@@ -1,4 +1,7 @@
-//! Exact wrench sets and signed distances `d(0, W_c^1)`, `d(0, W_c^M)` (Zheng & Qian 2009).
+//! Exact wrench sets and signed distances `d(0, W_c^1)`, `d(0, W_c^M)` (Zheng & Qian 2009): the
+//! public face of three layers, [`crate::wrench_set`] (contact models and sets), [`crate::distance`]
+//! (the certified distance engine) and [`crate::load`] (the load measures), with
+//! [`crate::convex`] under the engine. Nothing below imports this module.
 //!
 //! * [`contact`] — contact models and frames (ZQ eqs. 1–4).
 //! * [`grasp_matrix`] — `G_i`, invariant (eqs. 28–32) and classic (eqs. 5–7) forms.
@@ -32,57 +35,35 @@
 //! assert!(wm.d < w1.d); // W_c^1 ⊂ W_c^M
 //! # Ok::<(), graspq_core::GraspqError>(())
 //! ```
-pub(crate) mod active_set;
-pub mod aggregate;
-pub mod batch;
-pub mod classic;
-mod coaxial;
-mod coaxial_distance;
-pub mod contact;
-mod criteria_agree;
-pub mod distance;
-pub mod forces;
-mod friction_flat;
-mod friction_newton;
-mod friction_ratio;
-pub mod grasp;
-pub mod grasp_matrix;
-mod initial_simplex;
-mod inner_hull;
-pub(crate) mod inscribed_radius;
-pub(crate) mod linalg;
-pub mod min_friction;
-pub mod names;
-mod near_coaxial;
-pub(crate) mod nearest_point;
-mod physical;
-pub(crate) mod polish;
-mod preimage;
-pub(crate) mod ray_exit;
-pub mod robust_quality;
-mod spin_cap;
-pub mod support;
-mod support_map;
-pub mod task_scale;
-pub mod zq_cuboid;
+pub use crate::distance::{batch, certified as distance, grasp};
+pub use crate::load::{forces, min_friction, robust_quality, task_scale};
+pub use crate::wrench_set::{aggregate, classic, contact, grasp_matrix, names, support, zq_cuboid};
 
-pub use aggregate::{Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated};
-pub use batch::{BatchSpec, check_threads, distance_batch, distance_batch_with, on_threads};
-pub use classic::ClassicMetrics;
-pub use contact::{ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
-pub use distance::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
-pub(crate) use distance::{distance_exceeds, local_worst_direction};
-pub use forces::{ContactForces, ForceObjective, Ray};
-pub use grasp::check_contact_count;
-pub use grasp_matrix::{MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame};
-pub use min_friction::{
+pub use crate::distance::batch::{
+    BatchSpec, check_threads, distance_batch, distance_batch_with, on_threads,
+};
+pub(crate) use crate::distance::certified::{distance_exceeds, local_worst_direction};
+pub use crate::distance::grasp::check_contact_count;
+pub use crate::distance::result::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
+pub use crate::load::forces::{ContactForces, ForceObjective, Ray};
+pub use crate::load::min_friction::{
     FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,
 };
-pub use names::ContactKind;
-pub use robust_quality::{
+pub use crate::load::robust_quality::{
     Noise, RobustQuality, WILSON_Z, robust_quality_batch, robust_quality_batch_with,
     wilson_interval,
 };
-pub use support::Cone;
-pub use task_scale::{TaskScale, TaskWorst};
-pub use zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};
+pub use crate::load::task_answer::{TaskScale, TaskWorst};
+pub use crate::wrench_set::aggregate::{
+    Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated,
+};
+pub use crate::wrench_set::classic::ClassicMetrics;
+pub use crate::wrench_set::contact::{
+    ContactModel, PlanarContact, PlanarModel, SpatialContact, tangent_from_normal,
+};
+pub use crate::wrench_set::grasp_matrix::{
+    MAX_EXTENT_RATIO, PlanarGrasp, SpatialGrasp, TorqueFrame,
+};
+pub use crate::wrench_set::names::ContactKind;
+pub use crate::wrench_set::support::Cone;
+pub use crate::wrench_set::zq_cuboid::{CuboidTangents, ZQ_CUBOID_MU, zq_cuboid_grasp};
