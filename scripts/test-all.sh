@@ -26,14 +26,15 @@ stage "cargo fmt --check"
 cargo fmt --all --check
 stage "cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-stage "cargo test (Rust: core, facade integration tests, doctests, CLI end to end)"
-cargo test --workspace --locked --exclude graspq-py
-cargo test -p graspq-py --lib --locked
-stage "cargo run --example (each of examples/*.rs asserts the papers' values)"
+stage "cargo test (Rust: core, bindings, facade integration tests, doctests, CLI end to end)"
+# One invocation for every package: a second one (e.g. the bindings alone) unifies the
+# dependencies' features differently and compiles the core and its dependencies again.
+cargo test --workspace --locked
+stage "examples/*.rs (each asserts the papers' values; built by cargo test above)"
 for example in examples/*.rs; do
     name="$(basename "$example" .rs)"
     echo "-- $name"
-    cargo run --locked --quiet --example "$name"
+    "target/debug/examples/$name"
 done
 
 stage "Python: fresh virtualenv, wheel, pytest, stubtest"
