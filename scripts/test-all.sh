@@ -22,6 +22,22 @@ export FUZZ_CASES="${FUZZ_CASES:-256}"
 # Each stage prints the seconds since the start, so a slow stage shows in the log.
 stage() { echo "== $1 (at ${SECONDS} s)"; }
 
+# The Python virtualenv is made in the background while Rust builds (it waits on the network,
+# not the CPU); the Python stage waits for it.
+VENV=target/test-venv
+rm -rf "$VENV"
+mkdir -p target
+(
+    python3 -m venv "$VENV"
+    "$VENV/bin/python" -m pip install --quiet --upgrade pip
+    # Test-only dependencies, never the wheel's: trimesh (examples/trimesh_grasp.py), cvxpy (the
+    # independent models of the contact-force and task tests), and the `graspq[dataset]` extra,
+    # dask[distributed] and pyarrow (tests/python/test_dataset.py on a real LocalCluster).
+    "$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10" "trimesh>=4" "cvxpy>=1.4" "dask[distributed]>=2023.1" "pyarrow>=12"
+) > target/test-venv.log 2>&1 &
+VENV_JOB=$!
+trap 'kill "$VENV_JOB" 2>/dev/null || true' EXIT
+
 stage "cargo fmt --check"
 cargo fmt --all --check
 stage "cargo clippy"
@@ -37,15 +53,12 @@ for example in examples/*.rs; do
     "target/debug/examples/$name"
 done
 
-stage "Python: fresh virtualenv, wheel, pytest, stubtest"
-VENV=target/test-venv
-rm -rf "$VENV"
-python3 -m venv "$VENV"
-"$VENV/bin/python" -m pip install --quiet --upgrade pip
-# Test-only dependencies, never the wheel's: trimesh (examples/trimesh_grasp.py), cvxpy (the
-# independent models of the contact-force and task tests), and the `graspq[dataset]` extra,
-# dask[distributed] and pyarrow (tests/python/test_dataset.py on a real LocalCluster).
-"$VENV/bin/python" -m pip install --quiet "maturin>=1.8,<2" "pytest>=7" "numpy>=1.21" "mypy>=1.10" "trimesh>=4" "cvxpy>=1.4" "dask[distributed]>=2023.1" "pyarrow>=12"
+stage "Python: the virtualenv, wheel, pytest, stubtest"
+if ! wait "$VENV_JOB"; then
+    cat target/test-venv.log
+    echo "test-all: the virtualenv could not be made (log above)" >&2
+    exit 1
+fi
 rm -rf target/wheels
 "$VENV/bin/maturin" build --release --locked -m crates/graspq-py/Cargo.toml --out target/wheels -i "$VENV/bin/python"
 "$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps target/wheels/graspq-*.whl
