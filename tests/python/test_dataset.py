@@ -309,6 +309,34 @@ def test_registered_measures_are_computed_on_the_workers(client, tmp_path):
         gd.score_dataset(manifest, tmp_path / "out2", client=client, measures=["no_such_measure"])
 
 
+def _reach_with_row_errors(obj, points, normals, mu, options):
+    """A measure that reports the rows it cannot score instead of raising (ROW_ERRORS)."""
+    far = np.flatnonzero(points[:, 0, 0] > 35.0)
+    reach = np.abs(points[:, :, 0]).max(axis=1)
+    reach[far] = np.nan
+    return {"reach": reach, measures.ROW_ERRORS: [(int(g), gq.OutOfRangeError(f"points[{g}, 0] is beyond x = 35"))
+                                                  for g in far]}
+
+
+def test_a_measure_reports_its_bad_rows_without_raising(client, tmp_path):
+    gd.register_measure({"reach": "float64"}, _reach_with_row_errors)
+    try:
+        p, n = sampled("cuboid.obj", 40, 9)
+        manifest = write_dataset(tmp_path / "data", {"c": ("cuboid.obj", {"points": p, "normals": n})})
+        s = gd.score_dataset(manifest, tmp_path / "out", client=client, measures=["reach"], chunk=16,
+                             progress=False)
+        far = np.flatnonzero(p[:, 0, 0] > 35.0)
+        assert far.size > 0
+        # each row named by its index in the object's arrays, not within its chunk
+        assert [(e.grasp, e.error, e.message) for e in s.errors] == [
+            (int(g), "OutOfRangeError", f"points[{g}, 0] is beyond x = 35") for g in far]
+        got = object_rows(tmp_path / "out", "c")["reach"].to_numpy(zero_copy_only=False)
+        ok = np.setdiff1d(np.arange(40), far)
+        assert np.isnan(got[far]).all() and np.array_equal(got[ok], np.abs(p[ok, :, 0]).max(axis=1))
+    finally:
+        measures._REGISTRY.pop("reach", None)
+
+
 def test_min_friction_is_a_built_in_column_when_asked_for(client, tmp_path):
     p, n = sampled("cuboid.obj", 30, 5)
     manifest = write_dataset(tmp_path / "data", {"c": ("cuboid.obj", {"points": p, "normals": n})})

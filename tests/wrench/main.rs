@@ -3,6 +3,7 @@
 //!
 //! One test binary per area (modules inside), so that the suite links a few binaries, not one
 //! per file.
+mod batch_rows;
 mod certificate;
 mod degenerate;
 mod errors;

@@ -34,6 +34,7 @@ pub mod grasp_search;
 pub mod limits;
 pub mod load;
 pub mod mesh;
+pub mod rows;
 pub mod schema;
 pub mod solve;
 pub mod stiffness;

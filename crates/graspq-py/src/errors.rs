@@ -94,6 +94,19 @@ pub fn error(e: CoreError) -> PyErr {
     to_pyerr(&e)
 }
 
+/// The rows a batch left out (`on_error="skip"`) as Python sees them: a list of
+/// `(row, exception)` pairs in row order, each exception of the class a single call raises.
+pub fn row_errors<'py>(
+    py_: Python<'py>,
+    errors: Vec<(usize, CoreError)>,
+) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+    let items: Vec<(usize, Py<PyAny>)> = errors
+        .into_iter()
+        .map(|(g, e)| (g, to_pyerr(&e).into_value(py_).into_any()))
+        .collect();
+    pyo3::types::PyList::new(py_, items)
+}
+
 /// Converts a core result into a Python result.
 pub fn py<T>(r: graspq_core::Result<T>) -> PyResult<T> {
     r.map_err(|e| to_pyerr(&e))

@@ -1,14 +1,13 @@
 //! Bindings of the minimal friction `μ*` (`wrench::min_friction`) and the robust quality
 //! (`wrench::robust_quality`): `Grasp.min_friction()`, `min_friction_batch`, `robust_quality`,
 //! `robust_quality_batch` and the `RobustQuality` result.
+use crate::batch_arrays::{coefficients, mu_s_values, point_arrays, torque_origin_of};
 use crate::convert::{Int, opt_count, vec1};
-use crate::errors::py;
+use crate::errors::{py, row_errors};
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
-use crate::wrench::{
-    AnyGrasp, PyGrasp, coefficients, mu_s_values, opts, point_arrays, torque_origin_of,
-};
+use crate::wrench::{AnyGrasp, PyGrasp, opts};
 use graspq_core::mesh::Projection;
 use graspq_core::wrench as w;
 use numpy::PyArray1;
@@ -44,7 +43,7 @@ impl PyGrasp {
 /// model): `(B,)` values, `inf` where no `μ` suffices. The GIL is released, the work runs on
 /// rayon (`threads` = a local pool, None = all cores), Ctrl-C interrupts it.
 #[pyfunction]
-#[pyo3(signature = (points, normals, contact="pcwf", mu_s=None, threads=None))]
+#[pyo3(signature = (points, normals, contact="pcwf", mu_s=None, threads=None, on_error="raise"))]
 fn min_friction_batch<'py>(
     py_: Python<'py>,
     points: &Bound<'py, PyAny>,
@@ -52,7 +51,9 @@ fn min_friction_batch<'py>(
     contact: &str,
     mu_s: Option<&Bound<'py, PyAny>>,
     threads: Option<Int>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    on_error: &str,
+) -> PyResult<Py<PyAny>> {
+    let on_error: w::OnError = py(on_error.parse())?;
     let (b, m, dim, p, n) = point_arrays(points, normals, false)?;
     let mu_s = mu_s_values(mu_s, b, m, false)?;
     let spec = w::FrictionBatchSpec {
@@ -67,9 +68,23 @@ fn min_friction_batch<'py>(
     };
     let threads = opt_count(threads, "threads", 1)?;
     let r = py(interruptible(py_, |c| {
-        w::min_friction_batch_with(&spec, threads, c)
+        w::min_friction_batch_rows(&spec, threads, c, on_error)
     })?)?;
-    Ok(vec1(py_, r.iter().map(|x| x.mu).collect()))
+    let mu: Vec<f64> = r
+        .values
+        .iter()
+        .map(|x| x.map_or(f64::NAN, |x| x.mu))
+        .collect();
+    let mu = vec1(py_, mu).into_any().unbind();
+    Ok(match on_error {
+        w::OnError::Raise => mu,
+        w::OnError::Skip => {
+            let errors = row_errors(py_, r.errors)?.into_any().unbind();
+            pyo3::types::PyTuple::new(py_, [mu, errors])?
+                .into_any()
+                .unbind()
+        }
+    })
 }
 
 /// Monte Carlo statistics of the distance `d` under contact noise (`docs/robust.md`).
@@ -148,7 +163,8 @@ fn robust<'py>(
     object: Option<RobustObject<'py>>,
     tol: Option<f64>,
     threads: Option<Int>,
-) -> PyResult<Vec<w::RobustQuality>> {
+    on_error: w::OnError,
+) -> PyResult<w::Rows<w::RobustQuality>> {
     let (b, m, dim, p, n) = point_arrays(points, normals, single)?;
     let mu = coefficients(mu, "mu", b, m, single)?;
     let mu_s = mu_s_values(mu_s, b, m, single)?;
@@ -175,7 +191,7 @@ fn robust<'py>(
         None => None,
     };
     py(interruptible(py_, |c| {
-        w::robust_quality_batch_with(&spec, &noise, object, threads, c)
+        w::robust_quality_batch_rows(&spec, &noise, object, threads, c, on_error)
     })?)
 }
 
@@ -224,7 +240,7 @@ fn robust_quality<'py>(
     threads: Option<Int>,
 ) -> PyResult<PyRobustQuality> {
     let noise = noise_of(position_sigma, normal_sigma, mu_sigma, samples, seed)?;
-    let mut r = robust(
+    let r = robust(
         py_,
         true,
         points,
@@ -239,14 +255,18 @@ fn robust_quality<'py>(
         object,
         tol,
         threads,
+        w::OnError::Raise,
     )?;
-    Ok(PyRobustQuality { inner: r.remove(0) })
+    let inner = r.values.into_iter().flatten().next();
+    Ok(PyRobustQuality {
+        inner: inner.expect("a single grasp without an error has its value"),
+    })
 }
 
 /// [`robust_quality`] for a batch (`points`, `normals` `(B, m, 3)` or `(B, m, 2)`, `mu` as in
 /// `distance_batch`): a list of `RobustQuality`, every grasp with the same seeded streams.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, position_sigma=0.0, normal_sigma=0.0, mu_sigma=0.0, samples=Int::from(100), seed=Int::from(0), torque_origin=None, length_scale=None, object=None, tol=None, threads=None))]
+#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, position_sigma=0.0, normal_sigma=0.0, mu_sigma=0.0, samples=Int::from(100), seed=Int::from(0), torque_origin=None, length_scale=None, object=None, tol=None, threads=None, on_error="raise"))]
 #[allow(clippy::too_many_arguments)]
 fn robust_quality_batch<'py>(
     py_: Python<'py>,
@@ -266,7 +286,9 @@ fn robust_quality_batch<'py>(
     object: Option<RobustObject<'py>>,
     tol: Option<f64>,
     threads: Option<Int>,
-) -> PyResult<Vec<PyRobustQuality>> {
+    on_error: &str,
+) -> PyResult<Py<PyAny>> {
+    let on_error: w::OnError = py(on_error.parse())?;
     let noise = noise_of(position_sigma, normal_sigma, mu_sigma, samples, seed)?;
     let r = robust(
         py_,
@@ -283,10 +305,23 @@ fn robust_quality_batch<'py>(
         object,
         tol,
         threads,
+        on_error,
     )?;
-    Ok(r.into_iter()
-        .map(|inner| PyRobustQuality { inner })
-        .collect())
+    let values: Vec<Option<PyRobustQuality>> = r
+        .values
+        .into_iter()
+        .map(|q| q.map(|inner| PyRobustQuality { inner }))
+        .collect();
+    let values = pyo3::types::PyList::new(py_, values)?.into_any().unbind();
+    Ok(match on_error {
+        w::OnError::Raise => values,
+        w::OnError::Skip => {
+            let errors = row_errors(py_, r.errors)?.into_any().unbind();
+            pyo3::types::PyTuple::new(py_, [values, errors])?
+                .into_any()
+                .unbind()
+        }
+    })
 }
 
 /// Adds the friction and robust-quality classes and functions to the module.

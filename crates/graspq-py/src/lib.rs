@@ -7,7 +7,9 @@
 #![allow(unexpected_cfgs)]
 use pyo3::prelude::*;
 
+mod batch_arrays;
 mod convert;
+mod distance_batch;
 mod errors;
 mod fixture;
 mod forces;
@@ -27,6 +29,7 @@ mod wrench;
 fn _graspq(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
+    distance_batch::register(m)?;
     fixture::register(m)?;
     forces::register(m)?;
     friction::register(m)?;

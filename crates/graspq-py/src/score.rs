@@ -2,7 +2,7 @@
 //! (`graspq.score` → `Score`) and of many grasps on all cores with the GIL released
 //! (`graspq.score_batch` → `ScoreBatch`).
 use crate::convert::{Int, dense, opt_count, rows, shape_error, vec1};
-use crate::errors::py;
+use crate::errors::{py, row_errors};
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
@@ -95,6 +95,18 @@ pub struct PyScore {
 }
 
 impl PyScore {
+    /// The score of a grasp a batch left out: NaN values, not force closure.
+    fn missing(stiffness: bool) -> Self {
+        PyScore {
+            w1: f64::NAN,
+            wm: f64::NAN,
+            force_closure: false,
+            w1_graspit: f64::NAN,
+            wm_graspit: f64::NAN,
+            q: stiffness.then_some(f64::NAN),
+        }
+    }
+
     fn of(s: &gs::GraspScore) -> Self {
         let (inv, gi) = (s.invariant.as_ref(), s.graspit.as_ref());
         PyScore {
@@ -227,7 +239,7 @@ fn score(
 /// array each (arguments as there). Errors name entries as passed: `normals[g, i]`,
 /// `grasp g: ...`. `threads` (None = all cores) sizes the pool, as in `distance_batch`.
 #[pyfunction]
-#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None, threads=None))]
+#[pyo3(signature = (object, points, normals, contact="pcwf", mu=0.5, mu_s=0.0, kn=1.0, kt=1.0, stiffness=true, tol=None, threads=None, on_error="raise"))]
 #[allow(clippy::too_many_arguments)]
 fn score_batch(
     py_: Python<'_>,
@@ -242,7 +254,9 @@ fn score_batch(
     stiffness: bool,
     tol: Option<f64>,
     threads: Option<Int>,
-) -> PyResult<PyScoreBatch> {
+    on_error: &str,
+) -> PyResult<Py<PyAny>> {
+    let on_error: w::OnError = py(on_error.parse())?;
     let threads = opt_count(threads, "threads", 1)?;
     if let Some(t) = threads {
         py(w::check_threads(t))?;
@@ -260,25 +274,37 @@ fn score_batch(
     let model = model_of(contact, mu, mu_s)?;
     let opts = score_opts(kn, kt, stiffness, tol)?;
     // Building the B·m contacts is part of the batch work: also without the GIL.
-    let scores = py(interruptible(py_, |c| {
-        let mut grasps = graspq_core::alloc::with_capacity("score_batch grasps", bn)?;
-        for g in 0..bn {
-            let span = g * m * 3..(g + 1) * m * 3;
-            grasps.push(
-                contacts_from(&a.data[span.clone()], &b.data[span], model)
-                    .map_err(|e| e.in_grasp(g))?,
-            );
-        }
-        w::on_threads(threads, || gs::score_batch_checked(&geo, &grasps, &opts, c))
+    let contacts = |g: usize| {
+        let span = g * m * 3..(g + 1) * m * 3;
+        contacts_from(&a.data[span.clone()], &b.data[span], model)
+    };
+    let rows = py(interruptible(py_, |c| {
+        gs::score_batch_rows(&geo, bn, contacts, &opts, threads, c, on_error)
     })?)?;
     let mut out = py(graspq_core::alloc::with_capacity(
         "score_batch scores",
-        scores.len(),
+        rows.values.len(),
     ))?;
-    out.extend(scores.iter().map(PyScore::of));
-    Ok(PyScoreBatch {
-        scores: out,
-        stiffness,
+    out.extend(rows.values.iter().map(|s| match s {
+        Some(s) => PyScore::of(s),
+        None => PyScore::missing(stiffness),
+    }));
+    let batch = Py::new(
+        py_,
+        PyScoreBatch {
+            scores: out,
+            stiffness,
+        },
+    )?
+    .into_any();
+    Ok(match on_error {
+        w::OnError::Raise => batch,
+        w::OnError::Skip => {
+            let errors = row_errors(py_, rows.errors)?.into_any().unbind();
+            pyo3::types::PyTuple::new(py_, [batch, errors])?
+                .into_any()
+                .unbind()
+        }
     })
 }
 

@@ -1,9 +1,8 @@
 //! Bindings of `graspq_core::wrench` (ZQ): contacts, grasps, the signed distances
 //! `d(0, W_c^1)`, `d(0, W_c^M)`, the classic grasp-matrix metrics and the GIL-free batch call.
 //! Planar or spatial is decided by the shape of the point (2 or 3 coordinates).
-use crate::convert::{Int, dense, fixed, matrix, matrix_of, opt_count, shape_error, vec1, vector};
+use crate::convert::{Int, fixed, matrix_of, opt_count, shape_error, vec1, vector};
 use crate::errors::py;
-use crate::run::interruptible;
 use graspq_core::wrench as w;
 use nalgebra::{Vector2, Vector3};
 use numpy::{PyArray1, PyArray2};
@@ -468,178 +467,11 @@ impl PyGrasp {
     }
 }
 
-/// `(B, m, dim, points, normals)`, flat row-major.
-pub(crate) type Arrays = (usize, usize, usize, Vec<f64>, Vec<f64>);
-
-/// Points and normals `(B, m, dim)` (or `(m, dim)` for one grasp when `single`), checked alike:
-/// the arrays of every batch call.
-pub(crate) fn point_arrays(
-    points: &Bound<'_, PyAny>,
-    normals: &Bound<'_, PyAny>,
-    single: bool,
-) -> PyResult<Arrays> {
-    let get = |obj: &Bound<'_, PyAny>, item: &str| -> PyResult<(usize, usize, usize, Vec<f64>)> {
-        if single {
-            let a = dense(obj, item)?;
-            if a.shape.len() != 2 || !(a.shape[1] == 2 || a.shape[1] == 3) {
-                return Err(shape_error(item, "(m, 3) or (m, 2)", &a.shape));
-            }
-            Ok((1, a.shape[0], a.shape[1], a.data))
-        } else {
-            batch3(obj, item)
-        }
-    };
-    let (b, m, dim, p) = get(points, "points")?;
-    let (b2, m2, dim2, n) = get(normals, "normals")?;
-    if (b2, m2, dim2) != (b, m, dim) {
-        let want = if single {
-            format!("({m}, {dim}) like points")
-        } else {
-            format!("({b}, {m}, {dim}) like points")
-        };
-        let got = if single {
-            vec![m2, dim2]
-        } else {
-            vec![b2, m2, dim2]
-        };
-        return Err(shape_error("normals", &want, &got));
-    }
-    Ok((b, m, dim, p, n))
-}
-
-/// `μ_s` of a batch call (`None`: zero, ignored by hard contacts), checked as
-/// [`coefficients`].
-pub(crate) fn mu_s_values(
-    mu_s: Option<&Bound<'_, PyAny>>,
-    b: usize,
-    m: usize,
-    single: bool,
-) -> PyResult<Vec<f64>> {
-    match mu_s {
-        Some(v) => coefficients(v, "mu_s", b, m, single),
-        None => Ok(vec![0.0]),
-    }
-}
-
-/// A coefficient array of a batch call (`mu`, `mu_s`), flat: a scalar, one value per grasp
-/// `(B,)` or one per contact `(B, m)` (for one grasp: a scalar or `(m,)`). Any other
-/// multi-dimensional shape is a `ShapeError` stating the shape as passed (a `(5, 5)` `mu` is
-/// `(5, 5)`, not its 25 entries); the lengths of flat arrays are checked by the core.
-pub(crate) fn coefficients(
-    obj: &Bound<'_, PyAny>,
-    item: &str,
-    b: usize,
-    m: usize,
-    single: bool,
-) -> PyResult<Vec<f64>> {
-    let a = dense(obj, item)?;
-    let ok = match a.shape.as_slice() {
-        [] | [_] => true,
-        [g, i] => !single && (*g, *i) == (b, m),
-        _ => false,
-    };
-    if !ok {
-        let expected = if single {
-            format!("a scalar or ({m},)")
-        } else {
-            format!("a scalar, ({b},) or ({b}, {m})")
-        };
-        return Err(shape_error(item, &expected, &a.shape));
-    }
-    Ok(a.data)
-}
-
-/// A batch call's classic-form torque origin, `dim` coordinates.
-pub(crate) fn torque_origin_of(
-    origin: Option<&Bound<'_, PyAny>>,
-    dim: usize,
-) -> PyResult<Option<Vec<f64>>> {
-    origin
-        .map(|o| vector(o, "torque_origin", Some(dim)))
-        .transpose()
-}
-
-pub(crate) fn batch3(
-    obj: &Bound<'_, PyAny>,
-    item: &str,
-) -> PyResult<(usize, usize, usize, Vec<f64>)> {
-    let a = dense(obj, item)?;
-    if a.shape.len() != 3 || !(a.shape[2] == 2 || a.shape[2] == 3) {
-        return Err(shape_error(item, "(B, m, 3) or (B, m, 2)", &a.shape));
-    }
-    Ok((a.shape[0], a.shape[1], a.shape[2], a.data))
-}
-
-/// The signed distances `d(0, W_c^1)` or `d(0, W_c^M)` (ZQ eqs. 36–37, `criterion` `"w1"` or
-/// `"wm"`) of a batch of grasps with `m` contacts each (`points`, `normals` `(B, m, 3)` or
-/// `(B, m, 2)`), all of the model `contact` (ZQ eqs. 1–4); `(B,)` values, and with
-/// `return_u=True` also the worst directions `u*` `(B, 6)` or `(B, 3)`. The GIL is released and
-/// the work runs on rayon (`threads` = size of a local pool, at most 256; None = all cores),
-/// and Ctrl-C interrupts it. `tol` is the certificate width of `Grasp.distance` (None = the default
-/// 1e-4; 1e-10 is the audit mode). Errors name entries as passed: `mu[g]` or `mu[g, i]`,
-/// `normals[g, i]`, `grasp g: ...`.
-#[pyfunction]
-#[pyo3(signature = (points, normals, mu, criterion="w1", contact="pcwf", mu_s=None, torque_origin=None, length_scale=None, cone_edges=None, threads=None, tangents=None, return_u=false, tol=None, threshold=None))]
-#[allow(clippy::too_many_arguments)]
-fn distance_batch<'py>(
-    py_: Python<'py>,
-    points: &Bound<'py, PyAny>,
-    normals: &Bound<'py, PyAny>,
-    mu: &Bound<'py, PyAny>,
-    criterion: &str,
-    contact: &str,
-    mu_s: Option<&Bound<'py, PyAny>>,
-    torque_origin: Option<&Bound<'py, PyAny>>,
-    length_scale: Option<f64>,
-    cone_edges: Option<Int>,
-    threads: Option<Int>,
-    tangents: Option<&Bound<'py, PyAny>>,
-    return_u: bool,
-    tol: Option<f64>,
-    threshold: Option<f64>,
-) -> PyResult<Py<PyAny>> {
-    let (b, m, dim, p, n) = point_arrays(points, normals, false)?;
-    let t = match tangents {
-        Some(t) => Some(batch3(t, "tangents")?.3),
-        None => None,
-    };
-    let mu = coefficients(mu, "mu", b, m, false)?;
-    let mu_s = mu_s_values(mu_s, b, m, false)?;
-    let origin = torque_origin_of(torque_origin, dim)?;
-    let spec = w::BatchSpec {
-        dim,
-        grasps: b,
-        contacts: m,
-        points: &p,
-        normals: &n,
-        tangents: t.as_deref(),
-        mu: &mu,
-        mu_s: &mu_s,
-        contact: py(contact.parse())?,
-        torque_origin: origin.as_deref(),
-        length_scale,
-        criterion: py(criterion.parse())?,
-        options: with_threshold(opts(cone_edges, tol)?, threshold)?,
-    };
-    let threads = opt_count(threads, "threads", 1)?;
-    let r = py(interruptible(py_, |c| {
-        w::distance_batch_with(&spec, threads, c)
-    })?)?;
-    let d = vec1(py_, r.d).into_any().unbind();
-    if return_u {
-        let u = matrix(py_, b, r.wrench_dim, r.u).into_any().unbind();
-        Ok(pyo3::types::PyTuple::new(py_, [d, u])?.into_any().unbind())
-    } else {
-        Ok(d)
-    }
-}
-
 /// Adds the wrench classes and functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyContact>()?;
     m.add_class::<PyGrasp>()?;
     m.add_class::<PyDistance>()?;
-    m.add_function(wrap_pyfunction!(distance_batch, m)?)?;
     Ok(())
 }
 

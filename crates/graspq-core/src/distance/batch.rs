@@ -8,14 +8,13 @@ use crate::control::Control;
 use crate::distance::result::DistanceOptions;
 use crate::error::{GraspqError, Result};
 use crate::limits;
+use crate::rows::{self, OnError};
 use crate::wrench_set::aggregate::Criterion;
 use crate::wrench_set::contact::{ContactModel, PlanarContact, SpatialContact};
 use crate::wrench_set::grasp_matrix::{PlanarGrasp, SpatialGrasp, TorqueFrame};
 use crate::wrench_set::names::ContactKind;
 use crate::wrench_set::support::Cone;
 use nalgebra::{Vector2, Vector3};
-use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
 
 /// A batch of grasps with `contacts` contacts each (flat row-major arrays).
 #[derive(Debug, Clone, Copy)]
@@ -59,6 +58,9 @@ pub struct BatchResult {
     pub force_closure: Vec<bool>,
     /// Wrench dimension (6 or 3).
     pub wrench_dim: usize,
+    /// The grasps left out ([`OnError::Skip`]), by index with their errors; their `d` and `u`
+    /// are NaN and `force_closure` false. Empty with [`OnError::Raise`].
+    pub errors: Vec<(usize, GraspqError)>,
 }
 
 fn broadcast<'v>(
@@ -79,17 +81,19 @@ fn broadcast<'v>(
     }
 }
 
-/// Checks every entry of a broadcast coefficient array (`μ` or `μ_s`, as
-/// [`ContactModel::validate`] does) and names
-/// a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per grasp) or
-/// `mu[g, i]` (one per contact).
-fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize) -> Result<()> {
-    for (j, &x) in v.iter().enumerate() {
-        let (grasp, index) = match v.len() {
-            1 => (None, 0),
-            n if n == b => (None, j),
-            _ => (Some(j / m), j % m),
-        };
+/// Checks the entries of a broadcast coefficient array (`μ` or `μ_s`, as
+/// [`ContactModel::validate`] does) that grasp `g` uses, or every entry of a scalar when `g` is
+/// `None`, and names a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per
+/// grasp) or `mu[g, i]` (one per contact, an error of grasp `g`).
+fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize, g: Option<usize>) -> Result<()> {
+    let entries: Vec<(usize, Option<usize>, usize)> = match (v.len(), g) {
+        (1, _) => vec![(0, None, 0)],
+        (n, Some(g)) if n == b => vec![(g, None, g)],
+        (_, Some(g)) => (0..m).map(|i| (g * m + i, Some(g), i)).collect(),
+        (_, None) => Vec::new(),
+    };
+    for (j, grasp, index) in entries {
+        let x = v[j];
         let check = match item {
             "mu" => ContactModel::Pcwf { mu: x },
             _ => ContactModel::Sfcl { mu: 0.0, mu_s: x },
@@ -218,18 +222,21 @@ pub(crate) fn batch_builder<'s>(
     }
     let mu = broadcast("mu", spec.mu, b, m)?;
     let soft = spec.contact.needs_mu_s();
-    if spec.contact.needs_mu() {
-        check_coefficients("mu", spec.mu, b, m)?;
+    // A scalar coefficient is the whole batch's; one per grasp or per contact is checked with
+    // its grasp (a bad entry is that grasp's error).
+    let (check_mu, check_mu_s) = (spec.contact.needs_mu(), soft);
+    if check_mu {
+        check_coefficients("mu", spec.mu, b, m, None)?;
     }
     let mu_s = if soft {
-        check_coefficients("mu_s", spec.mu_s, b, m)?;
+        check_coefficients("mu_s", spec.mu_s, b, m, None)?;
         Some(broadcast("mu_s", spec.mu_s, b, m)?)
     } else {
         None
     };
 
     // Grasp g, its contacts named by their index i within the grasp.
-    let build = move |g: usize| -> Result<Built> {
+    let grasp = move |g: usize| -> Result<Built> {
         fn row(a: &[f64], j: usize, k: usize) -> &[f64] {
             &a[j * k..(j + 1) * k]
         }
@@ -260,6 +267,17 @@ pub(crate) fn batch_builder<'s>(
             Ok(Built::Planar(PlanarGrasp::new(cs, frame)?))
         }
     };
+    // Its errors are the batch's as the caller indexed the arrays: `normals[g, i]`, `mu[g]`,
+    // `mu[g, i]`, `grasp g: ...`.
+    let build = move |g: usize| -> Result<Built> {
+        if check_mu {
+            check_coefficients("mu", spec.mu, b, m, Some(g))?;
+        }
+        if check_mu_s {
+            check_coefficients("mu_s", spec.mu_s, b, m, Some(g))?;
+        }
+        grasp(g).map_err(|e| e.in_grasp(g))
+    };
     Ok(build)
 }
 
@@ -273,18 +291,31 @@ pub fn distance_batch(spec: &BatchSpec<'_>, threads: Option<usize>) -> Result<Ba
 /// (one progress step per grasp). Errors name entries as the caller indexed them: `mu[g]` or
 /// `mu[g, i]` as `mu` was broadcast, `normals[g, i]` for contact `i` of grasp `g`, and
 /// `grasp g: ...` for a grasp that is degenerate as a whole ([`GraspqError::InGrasp`]); when
-/// several grasps are bad, the first one is reported.
+/// several grasps are bad, the first one is reported ([`distance_batch_rows`] with
+/// [`OnError::Raise`]).
 pub fn distance_batch_with(
     spec: &BatchSpec<'_>,
     threads: Option<usize>,
     control: &Control,
+) -> Result<BatchResult> {
+    distance_batch_rows(spec, threads, control, OnError::Raise)
+}
+
+/// [`distance_batch_with`], with bad grasps either the batch's error ([`OnError::Raise`]) or
+/// left out and listed in [`BatchResult::errors`] ([`OnError::Skip`]); arrays that do not fit
+/// the batch (shapes, `μ`'s broadcast, the frame, the thread count) are always an error.
+pub fn distance_batch_rows(
+    spec: &BatchSpec<'_>,
+    threads: Option<usize>,
+    control: &Control,
+    on_error: OnError,
 ) -> Result<BatchResult> {
     let b = spec.grasps;
     let wdim = if spec.dim == 3 { 6 } else { 3 };
     let build = batch_builder(spec, threads)?;
     let one = |g: usize| -> Result<(f64, [f64; 6], bool)> {
         control.step()?;
-        let grasp = build(g).map_err(|e| e.in_grasp(g))?;
+        let grasp = build(g)?;
         let mut u = [0.0; 6];
         Ok(match grasp {
             Built::Spatial(s) => {
@@ -308,65 +339,30 @@ pub fn distance_batch_with(
         )?,
         force_closure: alloc::with_capacity("distance_batch force_closure", b)?,
         wrench_dim: wdim,
+        errors: Vec::new(),
     };
     // One grasp per task: per-grasp cost is heavy-tailed (a few degenerate grasps take many times
     // the median), and rayon cannot split a leaf it has started, so coarse leaves leave a thread
-    // idle.
-    // Building a grasp is cheap next to its distance, so the first bad grasp is found by a
-    // pass of builds alone, and the error reported does not depend on the thread schedule.
-    let run = || -> Result<Vec<(f64, [f64; 6], bool)>> {
-        if let Some(e) = (0..b)
-            .into_par_iter()
-            .find_map_first(|g| build(g).err().map(|e| e.in_grasp(g)))
-        {
-            return Err(e);
-        }
-        control.begin(b as u64);
-        alloc::par_map("distance_batch rows", b, one)
-    };
-    let rows = match threads.and_then(shared_pool) {
-        Some(pool) => pool.install(run)?,
-        None => run()?,
-    };
-    for (d, u, fc) in rows {
+    // idle. Building a grasp is cheap next to its distance, so the rows are checked by a pass
+    // of builds alone ([`rows::run`]).
+    let check = |g: usize| build(g).map(|_| ());
+    let rows = rows::run(
+        "distance_batch rows",
+        b,
+        threads,
+        control,
+        on_error,
+        check,
+        one,
+    )?;
+    for row in rows.values {
+        let (d, u, fc) = row.unwrap_or((f64::NAN, [f64::NAN; 6], false));
         out.d.push(d);
         out.u.extend_from_slice(&u[..wdim]);
         out.force_closure.push(fc);
     }
+    out.errors = rows.errors;
     Ok(out)
-}
-
-/// Runs `work` on the shared pool of `threads` threads ([`shared_pool`]), or on the current
-/// (global) pool when `threads` is `None` or the pool cannot be built. For callers whose own
-/// parallel loops (e.g. [`crate::grasp_search::score_batch_checked`]) take no thread count: a
-/// Dask worker with one thread must not run a pool of every core.
-pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> T {
-    match threads.and_then(shared_pool) {
-        Some(pool) => pool.install(work),
-        None => work(),
-    }
-}
-
-/// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
-/// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
-/// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
-pub(crate) fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
-    static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
-    let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
-        return Some(p.clone());
-    }
-    let pool = Arc::new(
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .ok()?,
-    );
-    if pools.len() >= 8 {
-        pools.remove(0);
-    }
-    pools.push((threads, pool.clone()));
-    Some(pool)
 }
 
 #[cfg(test)]

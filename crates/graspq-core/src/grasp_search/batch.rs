@@ -5,6 +5,7 @@ use super::score::{GraspScore, ScoreOptions, score};
 use crate::Result;
 use crate::alloc;
 use crate::control::Control;
+use crate::rows::{self, OnError, Rows};
 use crate::wrench::SpatialContact;
 use rayon::prelude::*;
 
@@ -44,4 +45,36 @@ pub fn score_batch_checked(
         out.push(s.map_err(|e| e.in_grasp(g))?);
     }
     Ok(out)
+}
+
+/// [`score_batch_checked`] on `threads` threads, with a bad grasp (its contacts, or a grasp that
+/// cannot be scored) either the batch's error ([`OnError::Raise`]: the first by index, as
+/// [`crate::GraspqError::InGrasp`]) or left out and listed by index with its error
+/// ([`OnError::Skip`]). `contacts(g)` builds grasp `g`'s contacts (from the caller's arrays).
+pub fn score_batch_rows(
+    object: &ObjectGeometry,
+    grasps: usize,
+    contacts: impl Fn(usize) -> Result<Vec<SpatialContact>> + Sync,
+    opts: &ScoreOptions,
+    threads: Option<usize>,
+    control: &Control,
+    on_error: OnError,
+) -> Result<Rows<GraspScore>> {
+    let check = |g: usize| contacts(g).map(|_| ()).map_err(|e| e.in_grasp(g));
+    let eval = |g: usize| {
+        control.check()?;
+        let s = score(object, &contacts(g).map_err(|e| e.in_grasp(g))?, opts)
+            .map_err(|e| e.in_grasp(g));
+        control.step()?;
+        s
+    };
+    rows::run(
+        "score_batch results",
+        grasps,
+        threads,
+        control,
+        on_error,
+        check,
+        eval,
+    )
 }

@@ -61,7 +61,7 @@ pub mod score;
 pub mod sensitivity;
 pub mod zq_hammer;
 
-pub use batch::{score_batch, score_batch_checked};
+pub use batch::{score_batch, score_batch_checked, score_batch_rows};
 pub use criterion::{
     Evaluation, Measure, SearchCriterion, contacts_of, evaluate, evaluate_near, exceeds,
 };

@@ -71,7 +71,7 @@
 use crate::control::Control;
 use crate::convex::inscribed_radius::{Inscribed, inscribed_radius};
 use crate::convex::nearest_point::{Nearest, nearest_point};
-use crate::distance::batch::{BatchSpec, Built, batch_builder, shared_pool};
+use crate::distance::batch::{BatchSpec, Built, batch_builder};
 use crate::distance::certified::distance_of;
 use crate::distance::result::{AUDIT_TOL, DistanceOptions};
 use crate::error::Result;
@@ -79,6 +79,7 @@ use crate::load::friction_flat::{flat_rounds, pair_witness};
 use crate::load::friction_newton::newton_polish;
 use crate::load::friction_ratio::{ratio, ratio_model, weights};
 use crate::load::friction_socp::socp_rounds;
+use crate::rows::{self, OnError, Rows};
 use crate::solve::{internal_force_certifies, max_min_step};
 use crate::wrench_set::aggregate::{Criterion, WrenchSet};
 use crate::wrench_set::contact::ContactModel;
@@ -86,7 +87,6 @@ use crate::wrench_set::grasp_matrix::{ContactColumns, PlanarGrasp, SpatialGrasp,
 use crate::wrench_set::linalg::norm;
 use crate::wrench_set::names::ContactKind;
 use crate::wrench_set::support::{Cone, contact_support};
-use rayon::prelude::*;
 
 /// The minimal friction coefficient `μ*` for force closure and its certified interval.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -561,6 +561,20 @@ pub fn min_friction_batch_with(
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<MinFriction>> {
+    let rows = min_friction_batch_rows(spec, threads, control, OnError::Raise)?;
+    let mut out = crate::alloc::with_capacity("min_friction_batch results", spec.grasps)?;
+    out.extend(rows.values.into_iter().flatten());
+    Ok(out)
+}
+
+/// [`min_friction_batch_with`], with bad grasps either the batch's error ([`OnError::Raise`])
+/// or left out and listed by index with their errors ([`OnError::Skip`]).
+pub fn min_friction_batch_rows(
+    spec: &FrictionBatchSpec<'_>,
+    threads: Option<usize>,
+    control: &Control,
+    on_error: OnError,
+) -> Result<Rows<MinFriction>> {
     let batch = BatchSpec {
         dim: spec.dim,
         grasps: spec.grasps,
@@ -579,24 +593,20 @@ pub fn min_friction_batch_with(
     let build = batch_builder(&batch, threads)?;
     let one = |g: usize| -> Result<MinFriction> {
         control.step()?;
-        Ok(match build(g).map_err(|e| e.in_grasp(g))? {
+        Ok(match build(g)? {
             Built::Spatial(s) => s.min_friction(),
             Built::Planar(p) => p.min_friction(),
         })
     };
     let b = spec.grasps;
-    let run = || -> Result<Vec<MinFriction>> {
-        if let Some(e) = (0..b)
-            .into_par_iter()
-            .find_map_first(|g| build(g).err().map(|e| e.in_grasp(g)))
-        {
-            return Err(e);
-        }
-        control.begin(b as u64);
-        crate::alloc::par_map("min_friction_batch results", b, one)
-    };
-    match threads.and_then(shared_pool) {
-        Some(pool) => pool.install(run),
-        None => run(),
-    }
+    let check = |g: usize| build(g).map(|_| ());
+    rows::run(
+        "min_friction_batch results",
+        b,
+        threads,
+        control,
+        on_error,
+        check,
+        one,
+    )
 }

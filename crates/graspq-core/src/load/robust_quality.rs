@@ -31,16 +31,16 @@
 //! (`h = (n − 1)q`, `x⌊h⌋ + (h − ⌊h⌋)(x⌊h⌋+1 − x⌊h⌋)` on the sorted values). Sums run in
 //! sample order, so the result does not depend on the schedule.
 use crate::control::Control;
-use crate::distance::batch::{BatchSpec, Built, batch_builder, shared_pool};
+use crate::distance::batch::{BatchSpec, Built, batch_builder};
 use crate::distance::result::DistanceOptions;
 use crate::error::{GraspqError, Result};
 use crate::limits;
 use crate::mesh::{Projection, SeededRng};
+use crate::rows::{self, OnError, Rows};
 use crate::wrench_set::aggregate::Criterion;
 use crate::wrench_set::contact::{PlanarContact, PlanarModel, SpatialContact, tangent_from_normal};
 use crate::wrench_set::grasp_matrix::{PlanarGrasp, SpatialGrasp};
 use nalgebra::{Point3, Vector2, Vector3};
-use rayon::prelude::*;
 
 /// The perturbation model and sample count (module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -307,7 +307,8 @@ fn check_run(noise: &Noise, opts: &DistanceOptions, grasps: usize, contacts: usi
 }
 
 /// The samples of every nominal grasp, in parallel over `(grasp, sample)`, one progress step
-/// per sample.
+/// per sample: per grasp its statistics, or the error of its first sample that could not be
+/// drawn. An interrupt ends the whole run.
 fn run_all(
     nominal: &[Built],
     criterion: Criterion,
@@ -316,24 +317,31 @@ fn run_all(
     object: Option<&dyn Projection>,
     threads: Option<usize>,
     control: &Control,
-) -> Result<Vec<RobustQuality>> {
+) -> Result<Vec<Result<RobustQuality>>> {
     let s = noise.samples;
     let total = nominal.len() * s;
-    let run = || -> Result<Vec<(f64, bool)>> {
+    let run = || -> Result<Vec<Result<(f64, bool)>>> {
         control.begin(total as u64);
-        (0..total)
-            .into_par_iter()
-            .map(|j| {
-                control.step()?;
-                sample(&nominal[j / s], criterion, opts, noise, object, j % s)
-            })
-            .collect()
+        crate::alloc::par_map("robust_quality samples", total, |j| {
+            control.step()?;
+            Ok(sample(
+                &nominal[j / s],
+                criterion,
+                opts,
+                noise,
+                object,
+                j % s,
+            ))
+        })
     };
-    let rows = match threads.and_then(shared_pool) {
-        Some(pool) => pool.install(run)?,
-        None => run()?,
-    };
-    Ok(rows.chunks(s).map(statistics).collect())
+    let samples = rows::on_threads(threads, run)?;
+    Ok(samples
+        .chunks(s)
+        .map(|c| {
+            let values = c.iter().cloned().collect::<Result<Vec<_>>>()?;
+            Ok(statistics(&values))
+        })
+        .collect())
 }
 
 impl SpatialGrasp {
@@ -355,7 +363,7 @@ impl SpatialGrasp {
         check_run(noise, opts, 1, self.contacts().len())?;
         let nominal = [Built::Spatial(self.clone())];
         let mut r = run_all(&nominal, criterion, opts, noise, object, threads, control)?;
-        Ok(r.remove(0))
+        r.remove(0)
     }
 
     /// Sample `k` of [`SpatialGrasp::robust_quality`]: the perturbed grasp whose distance is
@@ -388,7 +396,7 @@ impl PlanarGrasp {
         check_run(noise, opts, 1, self.contacts().len())?;
         let nominal = [Built::Planar(self.clone())];
         let mut r = run_all(&nominal, criterion, opts, noise, None, threads, control)?;
-        Ok(r.remove(0))
+        r.remove(0)
     }
 
     /// Sample `k` of [`PlanarGrasp::robust_quality`] (as [`SpatialGrasp::robust_sample`]).
@@ -411,7 +419,8 @@ pub fn robust_quality_batch(
     robust_quality_batch_with(spec, noise, object, threads, &Control::default())
 }
 
-/// [`robust_quality_batch`], checking `control` between samples (one progress step each).
+/// [`robust_quality_batch`], checking `control` between samples (one progress step each); the
+/// first bad grasp is the error ([`robust_quality_batch_rows`] with [`OnError::Raise`]).
 pub fn robust_quality_batch_with(
     spec: &BatchSpec<'_>,
     noise: &Noise,
@@ -419,12 +428,39 @@ pub fn robust_quality_batch_with(
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<RobustQuality>> {
+    let rows = robust_quality_batch_rows(spec, noise, object, threads, control, OnError::Raise)?;
+    let mut out = crate::alloc::with_capacity("robust_quality_batch results", spec.grasps)?;
+    out.extend(rows.values.into_iter().flatten());
+    Ok(out)
+}
+
+/// [`robust_quality_batch_with`], with a bad grasp (its arrays, or a sample that cannot be
+/// drawn from it) either the batch's error ([`OnError::Raise`]: the first by index) or left out
+/// and listed by index with its error ([`OnError::Skip`]).
+pub fn robust_quality_batch_rows(
+    spec: &BatchSpec<'_>,
+    noise: &Noise,
+    object: Option<&dyn Projection>,
+    threads: Option<usize>,
+    control: &Control,
+    on_error: OnError,
+) -> Result<Rows<RobustQuality>> {
     check_run(noise, &spec.options, spec.grasps, spec.contacts)?;
     let build = batch_builder(spec, threads)?;
-    let nominal = (0..spec.grasps)
-        .map(|g| build(g).map_err(|e| e.in_grasp(g)))
-        .collect::<Result<Vec<_>>>()?;
-    run_all(
+    let mut nominal = Vec::new();
+    let mut which = Vec::new();
+    let mut errors = Vec::new();
+    for g in 0..spec.grasps {
+        match build(g) {
+            Ok(grasp) => {
+                nominal.push(grasp);
+                which.push(g);
+            }
+            Err(e) if on_error == OnError::Raise => return Err(e),
+            Err(e) => errors.push((g, e)),
+        }
+    }
+    let stats = run_all(
         &nominal,
         spec.criterion,
         &spec.options,
@@ -432,5 +468,17 @@ pub fn robust_quality_batch_with(
         object,
         threads,
         control,
-    )
+    )?;
+    let mut values: Vec<Option<RobustQuality>> =
+        crate::alloc::with_capacity("robust_quality_batch results", spec.grasps)?;
+    values.resize(spec.grasps, None);
+    for (g, r) in which.into_iter().zip(stats) {
+        match r {
+            Ok(q) => values[g] = Some(q),
+            Err(e) if on_error == OnError::Raise => return Err(e.in_grasp(g)),
+            Err(e) => errors.push((g, e.in_grasp(g))),
+        }
+    }
+    errors.sort_by_key(|(g, _)| *g);
+    Ok(Rows { values, errors })
 }

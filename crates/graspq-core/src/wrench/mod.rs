@@ -40,20 +40,22 @@ pub use crate::load::{forces, min_friction, robust_quality, task_scale};
 pub use crate::wrench_set::{aggregate, classic, contact, grasp_matrix, names, support, zq_cuboid};
 
 pub use crate::distance::batch::{
-    BatchSpec, check_threads, distance_batch, distance_batch_with, on_threads,
+    BatchResult, BatchSpec, check_threads, distance_batch, distance_batch_rows, distance_batch_with,
 };
 pub(crate) use crate::distance::certified::{distance_exceeds, local_worst_direction};
 pub use crate::distance::grasp::check_contact_count;
 pub use crate::distance::result::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};
 pub use crate::load::forces::{ContactForces, ForceObjective, Ray};
 pub use crate::load::min_friction::{
-    FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_with,
+    FrictionBatchSpec, MIN_FRICTION_TOL, MinFriction, min_friction_batch, min_friction_batch_rows,
+    min_friction_batch_with,
 };
 pub use crate::load::robust_quality::{
-    Noise, RobustQuality, WILSON_Z, robust_quality_batch, robust_quality_batch_with,
-    wilson_interval,
+    Noise, RobustQuality, WILSON_Z, robust_quality_batch, robust_quality_batch_rows,
+    robust_quality_batch_with, wilson_interval,
 };
 pub use crate::load::task_answer::{TaskScale, TaskWorst};
+pub use crate::rows::{OnError, Rows, on_threads};
 pub use crate::wrench_set::aggregate::{
     Criterion, MAX_ENUMERATION_CONTACTS, ZERO, q_w1, q_wm, q_wm_enumerated,
 };

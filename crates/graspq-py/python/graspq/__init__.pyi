@@ -74,6 +74,7 @@ _Criterion = Literal["w1", "wm"]
 _ContactName = Literal["fpc", "pcwf", "sfcl", "sfce"]
 _SearchCriterion = Literal["w1", "wm", "q", "stiffness"]
 _Limiting = Literal["translational", "rotational"]
+_OnError = Literal["raise", "skip"]
 
 # Use _ArrayLike for inputs and _NDArrayF for returned arrays (private aliases: stubtest skips them).
 # ---- errors: every input error is a ValueError subclass carrying the core's message
@@ -330,6 +331,10 @@ class ContactForces:
 # The array functions (distance_batch, min_friction_batch, robust_quality[_batch], score[_batch],
 # optimize_grasp) take the object and the contact arrays positionally and every option by keyword
 # (docs/design.md, "Arguments").
+# With on_error="skip" a batch call leaves out the grasps whose input is bad and returns, last,
+# their (row, exception) pairs in row order; their values are NaN (None in a list).
+_RowErrors = list[tuple[int, GraspqError]]
+
 @overload
 def distance_batch(
     points: _ArrayLike,
@@ -347,6 +352,7 @@ def distance_batch(
     return_u: Literal[False] = False,
     tol: Optional[float] = None,
     threshold: Optional[float] = None,
+    on_error: Literal["raise"] = "raise",
 ) -> _NDArrayF: ...
 @overload
 def distance_batch(
@@ -365,7 +371,46 @@ def distance_batch(
     return_u: Literal[True],
     tol: Optional[float] = None,
     threshold: Optional[float] = None,
+    on_error: Literal["raise"] = "raise",
 ) -> tuple[_NDArrayF, _NDArrayF]: ...
+@overload
+def distance_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    cone_edges: Optional[int] = None,
+    threads: Optional[int] = None,
+    tangents: Optional[_ArrayLike] = None,
+    return_u: Literal[False] = False,
+    tol: Optional[float] = None,
+    threshold: Optional[float] = None,
+    on_error: Literal["skip"],
+) -> tuple[_NDArrayF, _RowErrors]: ...
+@overload
+def distance_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    cone_edges: Optional[int] = None,
+    threads: Optional[int] = None,
+    tangents: Optional[_ArrayLike] = None,
+    return_u: Literal[True],
+    tol: Optional[float] = None,
+    threshold: Optional[float] = None,
+    on_error: Literal["skip"],
+) -> tuple[_NDArrayF, _NDArrayF, _RowErrors]: ...
 @overload
 def distance_batch(
     points: _ArrayLike,
@@ -383,9 +428,11 @@ def distance_batch(
     return_u: bool = False,
     tol: Optional[float] = None,
     threshold: Optional[float] = None,
-) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF]]: ...
+    on_error: _OnError = "raise",
+) -> Union[_NDArrayF, tuple[_NDArrayF, _NDArrayF], tuple[_NDArrayF, _RowErrors], tuple[_NDArrayF, _NDArrayF, _RowErrors]]: ...
 
 # ---- minimal friction and robust quality
+@overload
 def min_friction_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
@@ -393,7 +440,28 @@ def min_friction_batch(
     contact: _ContactName = "pcwf",
     mu_s: Optional[_ArrayLike] = 0.0,
     threads: Optional[int] = None,
+    on_error: Literal["raise"] = "raise",
 ) -> _NDArrayF: ...
+@overload
+def min_friction_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    threads: Optional[int] = None,
+    on_error: Literal["skip"],
+) -> tuple[_NDArrayF, _RowErrors]: ...
+@overload
+def min_friction_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    threads: Optional[int] = None,
+    on_error: _OnError = "raise",
+) -> Union[_NDArrayF, tuple[_NDArrayF, _RowErrors]]: ...
 @final
 class RobustQuality:
     """Monte Carlo statistics of the distance under contact noise (docs/robust.md)."""
@@ -431,6 +499,7 @@ def robust_quality(
     tol: Optional[float] = None,
     threads: Optional[int] = None,
 ) -> RobustQuality: ...
+@overload
 def robust_quality_batch(
     points: _ArrayLike,
     normals: _ArrayLike,
@@ -449,7 +518,50 @@ def robust_quality_batch(
     object: Optional[Union[Mesh, Primitive]] = None,
     tol: Optional[float] = None,
     threads: Optional[int] = None,
+    on_error: Literal["raise"] = "raise",
 ) -> list[RobustQuality]: ...
+@overload
+def robust_quality_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = ...,
+    seed: int = ...,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Union[Mesh, Primitive]] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+    on_error: Literal["skip"],
+) -> tuple[list[Optional[RobustQuality]], _RowErrors]: ...
+@overload
+def robust_quality_batch(
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    mu: _ArrayLike = 0.5,
+    criterion: _Criterion = "w1",
+    contact: _ContactName = "pcwf",
+    mu_s: Optional[_ArrayLike] = 0.0,
+    position_sigma: float = 0.0,
+    normal_sigma: float = 0.0,
+    mu_sigma: float = 0.0,
+    samples: int = ...,
+    seed: int = ...,
+    torque_origin: Optional[_ArrayLike] = None,
+    length_scale: Optional[float] = None,
+    object: Optional[Union[Mesh, Primitive]] = None,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+    on_error: _OnError = "raise",
+) -> Union[list[RobustQuality], tuple[list[Optional[RobustQuality]], _RowErrors]]: ...
 
 # ---- fixture
 @final
@@ -675,6 +787,7 @@ def score(
     stiffness: bool = True,
     tol: Optional[float] = None,
 ) -> Score: ...
+@overload
 def score_batch(
     object: Union[Mesh, Primitive],
     points: _ArrayLike,
@@ -688,7 +801,40 @@ def score_batch(
     stiffness: bool = True,
     tol: Optional[float] = None,
     threads: Optional[int] = None,
+    on_error: Literal["raise"] = "raise",
 ) -> ScoreBatch: ...
+@overload
+def score_batch(
+    object: Union[Mesh, Primitive],
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    contact: _ContactName = "pcwf",
+    mu: float = 0.5,
+    mu_s: float = 0.0,
+    kn: float = 1.0,
+    kt: float = 1.0,
+    stiffness: bool = True,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+    on_error: Literal["skip"],
+) -> tuple[ScoreBatch, _RowErrors]: ...
+@overload
+def score_batch(
+    object: Union[Mesh, Primitive],
+    points: _ArrayLike,
+    normals: _ArrayLike,
+    *,
+    contact: _ContactName = "pcwf",
+    mu: float = 0.5,
+    mu_s: float = 0.0,
+    kn: float = 1.0,
+    kt: float = 1.0,
+    stiffness: bool = True,
+    tol: Optional[float] = None,
+    threads: Optional[int] = None,
+    on_error: _OnError = "raise",
+) -> Union[ScoreBatch, tuple[ScoreBatch, _RowErrors]]: ...
 def optimize_grasp(
     object: Union[Mesh, list[Primitive]],
     contact_types: Sequence[_ContactName],

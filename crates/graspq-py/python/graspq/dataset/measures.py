@@ -8,7 +8,11 @@ column it was asked for::
 ``points`` and ``normals`` are float64 ``(B, m, 3)``, ``mu`` is float64 ``(B,)`` (the manifest's
 ``mu`` or the archive's per-grasp ``mu``), ``options`` carries the rest (contact model, ``mu_s``,
 springs, ``tol``, optional ``tangents`` and ``columns``, the names wanted of this function).
-One function may provide several columns: it is called once per chunk for all of them.
+One function may provide several columns: it is called once per chunk for all of them. It may
+also return, under the key :data:`ROW_ERRORS`, a list of ``(row, exception)`` pairs: the rows of
+the batch it could not score (what graspq's batch calls return with ``on_error="skip"``); those
+rows get null values and an error entry, the others their values. A function that raises
+instead is retried on halves of the chunk until the rows that raise are alone.
 
 The built-in function wraps :func:`graspq.score_batch` (ZQ eqs. 36-37 in the invariant frame
 eqs. 28-32 and GraspIt!'s eqs. 5-7, LBR's stiffness quality ``Q``) and provides ``w1``, ``wm``,
@@ -26,8 +30,9 @@ process is enough.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
-from typing import Callable, Mapping, Optional, Sequence
+from typing import Any, Callable, Mapping, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -36,6 +41,7 @@ import graspq as gq
 
 __all__ = [
     "BUILTIN",
+    "ROW_ERRORS",
     "Column",
     "DTYPES",
     "MeasureFn",
@@ -72,7 +78,7 @@ class MeasureOptions:
 
 MeasureFn = Callable[
     [gq.Mesh, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], MeasureOptions],
-    Mapping[str, npt.NDArray[np.generic]],
+    Mapping[str, Any],  # (B,) arrays, and optionally ROW_ERRORS: [(row, exception), ...]
 ]
 
 
@@ -85,13 +91,17 @@ class Column:
     fn: MeasureFn
 
 
+#: The key under which a measure function returns the rows it could not score.
+ROW_ERRORS = "row_errors"
+
+
 def score_batch_columns(
     object: gq.Mesh,
     points: npt.NDArray[np.float64],
     normals: npt.NDArray[np.float64],
     mu: npt.NDArray[np.float64],
     options: MeasureOptions,
-) -> dict[str, npt.NDArray[np.generic]]:
+) -> dict[str, Any]:
     """The columns of :func:`graspq.score_batch` asked for in ``options.columns``.
 
     Grasps of equal ``mu`` are scored in one call (one call in all for the manifest's ``mu``);
@@ -101,22 +111,23 @@ def score_batch_columns(
     symmetric about the normal."""
     want = options.columns
     stiffness = "q" in want
+    contact: Any = options.contact  # a name graspq checks (the manifest's)
     b = points.shape[0]
-    out: dict[str, npt.NDArray[np.generic]] = {
+    out: dict[str, Any] = {
         c: np.empty(b, dtype=bool if c == "force_closure" else np.float64) for c in want
     }
+    errors: list[tuple[int, BaseException]] = []
     finite = np.isfinite(mu)
-    if not finite.all():
-        g = int(np.flatnonzero(~finite)[0])
-        raise ValueError(f"grasp {g}: mu = {mu[g]} is not finite")
-    values = np.unique(mu)
+    for g in np.flatnonzero(~finite):
+        errors.append((int(g), gq.NonFiniteError(f"mu[{int(g)}] is not finite (got {mu[g]})")))
+    values = np.unique(mu[finite])
     for value in values:
-        rows = slice(None) if len(values) == 1 else np.flatnonzero(mu == value)
-        s = gq.score_batch(
+        rows = np.arange(b) if len(values) == 1 and finite.all() else np.flatnonzero(mu == value)
+        s, bad = gq.score_batch(
             object,
             points[rows],
             normals[rows],
-            contact=options.contact,  # type: ignore[arg-type]
+            contact=contact,
             mu=float(value),
             mu_s=options.mu_s,
             kn=options.kn,
@@ -124,10 +135,25 @@ def score_batch_columns(
             stiffness=stiffness,
             tol=options.tol,
             threads=options.threads,
+            on_error="skip",
         )
         for c in want:
             out[c][rows] = getattr(s, c)
+        errors.extend((int(rows[g]), _local(e, g, int(rows[g]))) for g, e in bad)
+    if not finite.all():
+        for c in want:
+            out[c][~finite] = False if c == "force_closure" else np.nan
+    out[ROW_ERRORS] = sorted(errors, key=lambda x: x[0])
     return out
+
+
+def _local(e: BaseException, sub: int, row: int) -> BaseException:
+    """``e`` of row ``sub`` of a sub-batch, renamed as row ``row`` of the batch it came from."""
+    if sub == row:
+        return e
+    msg = re.sub(rf"^(\w+)\[{sub}(?=[,\]])", rf"\g<1>[{row}", str(e))
+    msg = re.sub(rf"^grasp {sub}: ", f"grasp {row}: ", msg)
+    return type(e)(msg)
 
 
 def min_friction_columns(
@@ -136,21 +162,22 @@ def min_friction_columns(
     normals: npt.NDArray[np.float64],
     mu: npt.NDArray[np.float64],
     options: MeasureOptions,
-) -> dict[str, npt.NDArray[np.generic]]:
+) -> dict[str, Any]:
     """The ``min_friction`` column: ``mu*`` of every grasp (:func:`graspq.min_friction_batch`;
     the grasps' own ``mu`` is what is computed, so it is not used; ``mu_s`` is kept for soft
     fingers). Each value depends on its grasp alone, so it equals a direct
     ``min_friction_batch`` call on the whole object, bit for bit."""
     soft = options.contact in ("sfcl", "sfce")
-    return {
-        "min_friction": gq.min_friction_batch(
-            points,
-            normals,
-            contact=options.contact,  # type: ignore[arg-type]
-            mu_s=options.mu_s if soft else None,
-            threads=options.threads,
-        )
-    }
+    contact: Any = options.contact  # a name graspq checks (the manifest's)
+    mu_star, errors = gq.min_friction_batch(
+        points,
+        normals,
+        contact=contact,
+        mu_s=options.mu_s if soft else None,
+        threads=options.threads,
+        on_error="skip",
+    )
+    return {"min_friction": mu_star, ROW_ERRORS: errors}
 
 
 #: The built-in columns computed by default, in their order.

@@ -142,7 +142,7 @@ def _check_settings(m: Manifest, tol: Optional[float]) -> None:
 
     v = np.array([(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)], dtype=float) / np.sqrt(3)
     try:
-        gq.score_batch(gq.Sphere([0.0, 0.0, 0.0], 1.0), v[None], -v[None], contact=m.contact,  # type: ignore[arg-type]
+        gq.score_batch(gq.Sphere([0.0, 0.0, 0.0], 1.0), v[None], -v[None], contact=m.contact,  # type: ignore[arg-type, call-overload]
                        mu=m.mu, mu_s=m.mu_s, kn=m.kn, kt=m.kt, tol=tol)
     except gq.GraspqError as e:
         raise ManifestError(f"{m.path}: these settings cannot score a grasp: {e}") from e

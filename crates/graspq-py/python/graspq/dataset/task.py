@@ -3,9 +3,11 @@
 It reads the object's mesh and arrays through the worker's cache (:mod:`.cache`: once per worker
 process), slices the chunk's rows, calls each measure function once on the whole chunk (the
 built-in one is the GIL-free :func:`graspq.score_batch`, on the worker's own thread count:
-:mod:`.workers`), and writes the Parquet file with :func:`.chunks.write_atomic`. If a measure function raises on the chunk, the chunk is split
-in halves until the grasps that raise are alone: those get null values in that function's
-columns and an error entry; every other grasp gets its value. A task never raises for bad data:
+:mod:`.workers`), and writes the Parquet file with :func:`.chunks.write_atomic`. The rows a
+measure function reports it could not score (:data:`.measures.ROW_ERRORS`; graspq's batch
+calls with ``on_error="skip"``) get null values in that function's columns and an error entry,
+every other grasp its value. Only a function that raises on the chunk (a registered one) is
+retried on halves of the chunk until the grasps that raise are alone. A task never raises for bad data:
 it returns a :class:`dict` saying what happened, so one object's problem cannot stop the run.
 """
 
@@ -27,7 +29,7 @@ import graspq as gq
 
 from . import cache
 from .chunks import ERRORS_KEY, Chunk, read_complete, write_atomic
-from .measures import Column, MeasureFn, MeasureOptions
+from .measures import ROW_ERRORS, Column, MeasureFn, MeasureOptions
 from .workers import worker_threads
 
 __all__ = ["ChunkTask", "run_chunk"]
@@ -79,8 +81,9 @@ def _columns_of(
     mu: npt.NDArray[np.float64],
     t: Optional[npt.NDArray[np.float64]],
     options: MeasureOptions,
-) -> dict[str, npt.NDArray[Any]]:
-    """``fn`` on one batch, its result checked: every name asked for, each a ``(B,)`` array."""
+) -> tuple[dict[str, npt.NDArray[Any]], list[tuple[int, BaseException]]]:
+    """``fn`` on one batch, its result checked: every name asked for, each a ``(B,)`` array,
+    and the rows it could not score (:data:`.measures.ROW_ERRORS`), by index in the batch."""
     got = fn(obj, p, n, mu, dataclasses.replace(options, tangents=t, columns=names))
     out = {}
     for name in names:
@@ -90,7 +93,10 @@ def _columns_of(
         if a.shape != (p.shape[0],):
             raise ValueError(f"measure {name!r}: shape {a.shape}, expected ({p.shape[0]},)")
         out[name] = a
-    return out
+    bad = [(int(g), e) for g, e in got.get(ROW_ERRORS, ())]  # type: ignore[attr-defined]
+    if any(not 0 <= g < p.shape[0] for g, _ in bad):
+        raise ValueError(f"measure function {getattr(fn, '__name__', fn)!r} reported a row outside the batch")
+    return out, bad
 
 
 def _score(
@@ -105,14 +111,15 @@ def _score(
     valid: npt.NDArray[np.bool_],
     failed: list[tuple[int, BaseException]],
 ) -> None:
-    """Fills rows ``[lo, hi)`` of ``values``; bisects round the grasps that raise."""
+    """Fills rows ``[lo, hi)`` of ``values``; the rows ``fn`` reports it could not score are
+    failed (their messages name them within ``[lo, hi)``); bisects round the grasps that raise."""
     p, n, mu, t = arrays
     try:
-        got = _columns_of(fn, names, obj, p[lo:hi], n[lo:hi], mu[lo:hi], None if t is None else t[lo:hi], options)
+        got, bad = _columns_of(fn, names, obj, p[lo:hi], n[lo:hi], mu[lo:hi], None if t is None else t[lo:hi], options)
     except Exception as e:
         if hi - lo == 1:
             valid[lo] = False
-            failed.append((lo, e))
+            failed.append((lo, _as_row(e, 0, lo)))
             return
         mid = (lo + hi) // 2
         _score(fn, names, obj, arrays, options, lo, mid, values, valid, failed)
@@ -120,17 +127,38 @@ def _score(
         return
     for name in names:
         values[name][lo:hi] = got[name]
+    for g, err in bad:
+        valid[lo + g] = False
+        failed.append((lo + g, _as_row(err, g, lo + g)))
 
 
-def _global_message(message: str, grasp: int, rows: dict[str, npt.NDArray[np.float64]]) -> str:
-    """The message of a grasp that failed alone (a batch of one) with its entries indexed as in
-    the object's whole arrays: ``points[0, 1] is not finite`` of grasp 3 becomes
-    ``points[3, 1, 2] is not finite`` (grasp, contact, coordinate), ``normals[0, 1] has norm 2``
-    becomes ``normals[3, 1] has norm 2``; a ``grasp 0: `` prefix is dropped (the row names the
-    grasp)."""
-    m = re.match(r"^(\w+)\[0, (\d+)\](.*)$", message, re.S)
+def _as_row(e: BaseException, local: int, row: int) -> BaseException:
+    """``e`` of row ``local`` of a sub-batch with its messages naming row ``row`` of the chunk:
+    ``points[local, i]...`` becomes ``points[row, i]...``, ``grasp local: `` becomes
+    ``grasp row: ``."""
+    msg = str(e)
+    new = re.sub(rf"^(\w+)\[{local}(?=[,\]])", rf"\g<1>[{row}", msg)
+    new = re.sub(rf"^grasp {local}: ", f"grasp {row}: ", new)
+    if new == msg:
+        return e
+    try:
+        return type(e)(new)
+    except Exception:
+        return ValueError(new)
+
+
+def _global_message(message: str, grasp: int, local: int, rows: dict[str, npt.NDArray[np.float64]]) -> str:
+    """The message of chunk row ``local`` with its entries indexed as in the object's whole
+    arrays, grasp ``grasp``: ``points[local, 1] is not finite`` becomes
+    ``points[grasp, 1, 2] is not finite`` (grasp, contact, coordinate), ``normals[local, 1] has
+    norm 2`` becomes ``normals[grasp, 1] has norm 2``, ``mu[local] ...`` becomes
+    ``mu[grasp] ...``; a ``grasp local: `` prefix is dropped (the row names the grasp)."""
+    m = re.match(rf"^(\w+)\[{local}, (\d+)\](.*)$", message, re.S)
     if m is None:
-        return re.sub(r"^grasp 0: ", "", message)
+        m1 = re.match(rf"^(\w+)\[{local}\](.*)$", message, re.S)
+        if m1 is not None:
+            return f"{m1.group(1)}[{grasp}]{m1.group(2)}"
+        return re.sub(rf"^grasp {local}: ", "", message)
     item, i, rest = m.group(1), int(m.group(2)), m.group(3)
     row = rows.get(item)
     if row is not None and rest.startswith(" is not finite") and i < len(row):
@@ -213,7 +241,7 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
             errors.append({
                 "object": c.name, "start": c.start, "stop": c.stop, "grasp": c.start + g, "stage": "score",
                 "measures": list(names), "error": type(err).__name__,
-                "message": _global_message(str(err), c.start + g, {"points": p[g], "normals": n[g]}
+                "message": _global_message(str(err), c.start + g, g, {"points": p[g], "normals": n[g]}
                                            | ({} if t is None else {"tangents": t[g]})),
             })
     try:
