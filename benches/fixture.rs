@@ -1,6 +1,6 @@
 //! Criterion benches of the optimal-fixture search (LBR V), single thread (`parallel = false`):
 //! three fingers on random convex n-gons (n = 10, 20, 40) and four fingers (n = 6, 9, 12).
-//! The targets of issue 4 and the measurements are in docs/benchmarks.md.
+//! The targets and the measurements are in docs/benchmarks.md.
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use graspq::fixture::{FingerCount, FixtureOptions, optimal_fixture};
 use graspq::geometry::Polygon;

@@ -1,6 +1,6 @@
 //! Criterion benches of the mesh capability: loading a 100k-triangle mesh, sampling 10k contacts,
 //! scoring 10k sampled 4-contact grasps on one object, and one ZQ Example 2 hammer search trial
-//! (the targets of issue 5 and the measurements are in docs/benchmarks.md).
+//! (the targets and the measurements are in docs/benchmarks.md).
 //!
 //! The 100k-triangle mesh (a UV sphere, 99 224 triangles) is generated here and written to a
 //! temporary binary STL and OBJ; nothing big is committed.

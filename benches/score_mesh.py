@@ -2,7 +2,7 @@
 """Scoring on a mesh at dataset scale: `score_batch` with every measure (w1 and wm in the
 invariant and the classic frame, GraspIt!'s 8-edge epsilons, the stiffness quality Q) on
 seeded 4-contact grasps sampled on one of the example objects, all cores, at the default
-certificate, at `tol 1e-3` and in audit mode (`tol 1e-10`), in one run. Issue 14's target is
+certificate, at `tol 1e-3` and in audit mode (`tol 1e-10`), in one run. The target is
 10 000 grasps in <= 1 s on 2 cores at the default.
 
     python benches/score_mesh.py [--grasps 10000] [--object examples/objects/mug.obj] [--repeat 3]

@@ -502,7 +502,7 @@ def _threads_option(object, points, normals, mu, options):
 
 
 def test_a_users_own_cluster_gives_every_batch_call_the_workers_thread_count(tmp_path):
-    """Issue 23 item 13: a user's LocalCluster of 2 one-thread workers, without RAYON_NUM_THREADS:
+    """A user's LocalCluster of 2 one-thread workers, without RAYON_NUM_THREADS:
     every batch call inside a task gets threads=1 (a pool of every core per worker was 1.04x one
     worker on 2 cores). The speed-up itself is not timed here (docs/dataset.md says how)."""
     from graspq.dataset.workers import worker_threads

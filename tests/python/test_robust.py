@@ -1,4 +1,4 @@
-"""Issue #12, classes 4, 6, 7 from Python: integer arguments named when they are bad, limits,
+"""Bad input, limits and interrupts from Python: integer arguments named when they are bad, limits,
 files as OSError, batch errors indexed as passed, and Ctrl-C during long calls."""
 
 import _thread

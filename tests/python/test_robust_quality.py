@@ -106,7 +106,7 @@ def test_an_object_reprojects_the_samples_mesh_or_primitive():
 
 
 def test_the_interval_contains_its_estimate_at_the_ends():
-    """Issue 23 item 8: at p = 1 the Wilson upper end was 0.9999999999999998."""
+    """At p = 1 the Wilson upper end was 0.9999999999999998."""
     p, n = four_finger()
     for samples in (10, 13, 25, 100):
         always = gq.robust_quality(p, n, mu=0.5, samples=samples)

@@ -1,4 +1,4 @@
-//! Issue #12, classes 4–7: the errors for unknown names, files, parse failures, resource limits,
+//! The errors for unknown names, files, parse failures, resource limits,
 //! interruption and batch entries, one test each, asserting the messages users read.
 use graspq::GraspqError;
 use graspq::control::Control;

@@ -1,4 +1,4 @@
-//! Issue #12, classes 4, 5 and 7 end to end: closed pipes, full disks, refused counts and
+//! Bad input and resources end to end: closed pipes, full disks, refused counts and
 //! inputs that used to be taken silently. Every failure is one `graspq: …` line, status 2.
 use crate::common::{example, fails, graspq, scratch};
 use std::io::{BufRead, BufReader};
