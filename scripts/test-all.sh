@@ -42,6 +42,8 @@ stage "cargo fmt --check"
 cargo fmt --all --check
 stage "cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
+stage "cargo clippy of the minimal core (no default features: what Q and the distances need)"
+cargo clippy -p graspq-core --no-default-features --lib --tests --locked -- -D warnings
 stage "cargo test (Rust: core, bindings, facade integration tests, doctests, CLI end to end)"
 # One invocation for every package: a second one (e.g. the bindings alone) unifies the
 # dependencies' features differently and compiles the core and its dependencies again.

@@ -8,7 +8,7 @@
 //! Small fixed-size buffers (a contact's edges, a grasp's `m` columns once its arrays exist) are
 //! not routed through here: their inputs have already been allocated.
 use crate::error::{GraspqError, Result};
-use rayon::prelude::*;
+use crate::par::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The error of a refused request for `count` elements of `T` for `item`.

@@ -11,8 +11,11 @@
 use crate::alloc;
 use crate::control::Control;
 use crate::error::{GraspqError, Result};
-use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
+use crate::par::ThreadPool;
+use crate::par::prelude::*;
+use std::sync::Arc;
+#[cfg(feature = "parallel")]
+use std::sync::Mutex;
 
 /// What a batch does with a row whose input is bad.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -129,14 +132,15 @@ pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Se
 /// A process-wide rayon pool of `threads` threads, built on first use and kept: building one per
 /// call costs thread start-ups, which on a virtual machine sometimes take milliseconds and then
 /// dominate a small batch. A few sizes are kept; `None` when the pool cannot be built.
-fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
-    static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
+#[cfg(feature = "parallel")]
+fn shared_pool(threads: usize) -> Option<Arc<ThreadPool>> {
+    static POOLS: Mutex<Vec<(usize, Arc<ThreadPool>)>> = Mutex::new(Vec::new());
     let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
         return Some(p.clone());
     }
     let pool = Arc::new(
-        rayon::ThreadPoolBuilder::new()
+        crate::par::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .ok()?,
@@ -146,6 +150,12 @@ fn shared_pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
     }
     pools.push((threads, pool.clone()));
     Some(pool)
+}
+
+/// Without the `parallel` feature every batch runs on the calling thread.
+#[cfg(not(feature = "parallel"))]
+fn shared_pool(_threads: usize) -> Option<Arc<ThreadPool>> {
+    None
 }
 
 #[cfg(test)]

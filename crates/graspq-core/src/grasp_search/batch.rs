@@ -5,9 +5,9 @@ use super::score::{GraspScore, ScoreOptions, score};
 use crate::Result;
 use crate::alloc;
 use crate::control::Control;
+use crate::par::prelude::*;
 use crate::rows::{self, OnError, Rows};
 use crate::wrench::SpatialContact;
-use rayon::prelude::*;
 
 /// Scores every grasp; a grasp whose contacts are invalid gives its error in its slot.
 pub fn score_batch(

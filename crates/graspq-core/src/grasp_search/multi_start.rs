@@ -7,9 +7,9 @@ use super::criterion::SearchCriterion;
 use crate::control::Control;
 use crate::limits;
 use crate::mesh::ContactFrame;
+use crate::par::prelude::*;
 use crate::wrench::DistanceOptions;
 use crate::{GraspqError, Result};
-use rayon::prelude::*;
 
 /// Search settings.
 #[derive(Debug, Clone, PartialEq)]

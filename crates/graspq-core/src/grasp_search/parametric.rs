@@ -5,10 +5,10 @@ use super::criterion::{evaluate, evaluate_near, exceeds};
 use super::multi_start::{SearchOptions, SearchResult, Trial, best_trial, run_starts};
 use super::optimizer::{LocalMin, minimize_box_screened};
 use crate::mesh::{ContactFrame, Primitive, SeededRng, Surface};
+use crate::par::prelude::*;
 use crate::wrench::ContactModel;
 use crate::{GraspqError, Result};
 use nalgebra::Vector6;
-use rayon::prelude::*;
 
 /// One contact of a parametric search: the surface it lies on, its model, and its parameter
 /// bounds (`lo == hi` fixes a parameter).

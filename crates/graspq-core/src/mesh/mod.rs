@@ -34,28 +34,48 @@
 //! assert!(pairs.iter().all(|pair| pair.a.normal.dot(&pair.b.normal) < 0.0));
 //! # Ok::<(), graspq_core::GraspqError>(())
 //! ```
+#[cfg(feature = "mesh")]
 mod antipodal;
+#[cfg(feature = "mesh")]
 mod bounding_sphere;
 mod frame;
+#[cfg(feature = "mesh")]
 mod hull;
+#[cfg(feature = "mesh")]
 mod load;
+#[cfg(feature = "mesh")]
 mod mass;
+#[cfg(feature = "mesh")]
 pub mod primitive;
+#[cfg(feature = "mesh")]
 pub(crate) mod project;
+mod projection;
+#[cfg(feature = "mesh")]
 mod raycast;
 mod rng;
+#[cfg(feature = "mesh")]
 mod sample;
+#[cfg(feature = "mesh")]
 mod triangle_mesh;
+#[cfg(feature = "mesh")]
 mod validate;
 
+#[cfg(feature = "mesh")]
 pub use antipodal::{ANTIPODAL_ATTEMPTS_PER_PAIR, AntipodalPair};
+#[cfg(feature = "mesh")]
 pub use bounding_sphere::{Sphere3, bounding_sphere};
 pub use frame::{ContactFrame, FrameGradient, tangent_basis};
+#[cfg(feature = "mesh")]
 pub use hull::hull_vertices;
+#[cfg(feature = "mesh")]
 pub use mass::MassProperties;
+#[cfg(feature = "mesh")]
 pub use primitive::{Cuboid, Cylinder, Ellipsoid, Primitive, Sphere, Surface};
-pub use project::Projection;
+pub use projection::Projection;
 pub use rng::SeededRng;
+#[cfg(feature = "mesh")]
 pub use sample::SurfacePoint;
+#[cfg(feature = "mesh")]
 pub use triangle_mesh::Mesh;
+#[cfg(feature = "mesh")]
 pub use validate::AREA_TOL;

@@ -1,21 +1,12 @@
 //! Projection of arbitrary points onto the mesh surface: the closest surface point (parry's BVH
 //! descent) with the inward normal of the triangle it lies on.
 use super::primitive::check_point;
+use super::projection::Projection;
 use super::sample::SurfacePoint;
 use super::triangle_mesh::Mesh;
 use crate::{GraspqError, Result};
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::shape::CompositeShapeRef;
-
-/// An object surface that any point can be projected onto: the closest surface point with the
-/// unit inward normal there. A [`Mesh`] (the closest point of its triangles) and the analytic
-/// primitives (exactly, [`super::Primitive`]) are both; the robust quality re-projects
-/// perturbed contacts with it (`wrench::robust_quality`).
-pub trait Projection: Sync {
-    /// The closest surface point to `p` and the unit inward normal there (`NonFinite` for a
-    /// point that is not finite).
-    fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)>;
-}
 
 impl Projection for Mesh {
     fn project_point(&self, p: &Point3<f64>) -> Result<(Point3<f64>, Vector3<f64>)> {

@@ -42,6 +42,7 @@ pub use crate::wrench_set::{aggregate, classic, contact, grasp_matrix, names, su
 pub use crate::distance::batch::{
     BatchResult, BatchSpec, check_threads, distance_batch, distance_batch_rows, distance_batch_with,
 };
+#[cfg(feature = "mesh")]
 pub(crate) use crate::distance::certified::{distance_exceeds, local_worst_direction};
 pub use crate::distance::grasp::check_contact_count;
 pub use crate::distance::result::{AUDIT_TOL, DEFAULT_TOL, Distance, DistanceOptions};

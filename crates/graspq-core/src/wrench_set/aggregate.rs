@@ -13,14 +13,15 @@ use crate::wrench_set::linalg::{axpy, scale};
 use crate::wrench_set::support::{Cone, contact_q, contact_support};
 
 /// Which grasp wrench set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Criterion {
     /// `W_c^1`: contact forces with `Σ f_i1 = 1` (eq. 25, k = 1).
     #[default]
-    #[serde(rename = "w1")]
+    #[cfg_attr(feature = "serde", serde(rename = "w1"))]
     W1,
     /// `W_c^M`: contact forces with `Σ f_i1 ≥ 1`, `max f_i1 ≤ 1` (eq. 26).
-    #[serde(rename = "wm")]
+    #[cfg_attr(feature = "serde", serde(rename = "wm"))]
     WM,
 }
 

@@ -17,8 +17,9 @@ pub const ORTHOGONALITY_TOLERANCE: f64 = 1e-6;
 
 /// The friction law at a spatial contact (ZQ eqs. 1–4). `μ_s` of the soft fingers is a length
 /// (torsional friction coefficient, same length unit as the contact positions).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(tag = "type", rename_all = "lowercase"))]
 pub enum ContactModel {
     /// Frictionless point contact, eq. (1): `f_1 ≥ 0`.
     Fpc,
@@ -258,8 +259,9 @@ impl SpatialContact {
 
 /// The friction law at a planar contact: a planar wrench space has no spin moment, so only FPC
 /// and PCwF exist (the planar friction "cone" is the pair of edges `n ± μ t`).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(tag = "type", rename_all = "lowercase"))]
 pub enum PlanarModel {
     /// Frictionless point contact (eq. 1).
     Fpc,

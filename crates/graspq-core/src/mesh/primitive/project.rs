@@ -13,7 +13,7 @@
 use super::surface::check_point;
 use super::{Cuboid, Cylinder, Ellipsoid, Primitive, Sphere};
 use crate::Result;
-use crate::mesh::project::Projection;
+use crate::mesh::projection::Projection;
 use nalgebra::{Point3, Vector3};
 
 /// The closest point of the ellipse or ellipsoid `Σ x_k²/e_k² = 1` to `y` (module docs).
