@@ -327,8 +327,9 @@ def test_a_measure_reports_its_bad_rows_without_raising(client, tmp_path):
                              progress=False)
         far = np.flatnonzero(p[:, 0, 0] > 35.0)
         assert far.size > 0
-        # each row named by its index in the object's arrays, not within its chunk
-        assert [(e.grasp, e.error, e.message) for e in s.errors] == [
+        # each row named by its index in the object's arrays, not within its chunk (the chunks
+        # finish in any order)
+        assert sorted((e.grasp, e.error, e.message) for e in s.errors) == [
             (int(g), "OutOfRangeError", f"points[{g}, 0] is beyond x = 35") for g in far]
         got = object_rows(tmp_path / "out", "c")["reach"].to_numpy(zero_copy_only=False)
         ok = np.setdiff1d(np.arange(40), far)
@@ -530,3 +531,27 @@ def test_a_users_own_cluster_gives_every_batch_call_the_workers_thread_count(tmp
     finally:
         measures._REGISTRY.pop("threads_option", None)
         cluster.close()
+
+
+def test_the_built_in_measures_report_bad_rows_by_index_and_score_the_others():
+    # no Dask: the measure functions themselves, on grasps of two mu values and a non-finite one
+    mesh = gq.Mesh.load(OBJECTS / "cuboid.obj")
+    p, n = sampled("cuboid.obj", 12, 4)
+    p[7, 1, 2] = np.nan  # the 4th grasp of the mu = 0.3 group: its error is renamed to row 7
+    mu = np.where(np.arange(12) % 2 == 0, 0.5, 0.3)
+    mu[4] = np.inf
+    opts = measures.MeasureOptions(contact="pcwf", mu_s=0.0, kn=1.0, kt=1.0, tol=TOL, tangents=None,
+                                   columns=("w1", "force_closure"), threads=1)
+    got = measures.score_batch_columns(mesh, p, n, mu, opts)
+    errors = got[measures.ROW_ERRORS]
+    assert [(g, type(e).__name__, str(e)) for g, e in errors] == [
+        (4, "NonFiniteError", "mu[4] is not finite (got inf)"),
+        (7, "NonFiniteError", "points[7, 1] is not finite (got NaN)"),
+    ]
+    assert np.isnan(got["w1"][[4, 7]]).all() and not got["force_closure"][[4, 7]].any()
+    for g in (0, 1, 2, 3, 5, 6, 8, 9, 10, 11):
+        one = gq.score_batch(mesh, p[g:g + 1], n[g:g + 1], mu=mu[g], tol=TOL, stiffness=False)
+        assert got["w1"][g] == one.w1[0] and got["force_closure"][g] == one.force_closure[0]
+    mu_star = measures.min_friction_columns(mesh, p, n, mu, opts)
+    assert [g for g, _ in mu_star[measures.ROW_ERRORS]] == [7]
+    assert np.isnan(mu_star["min_friction"][7])

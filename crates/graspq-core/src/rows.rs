@@ -53,6 +53,19 @@ pub fn ends_the_batch(e: &GraspqError) -> bool {
     matches!(e.kind(), "Interrupted" | "AllocationFailed")
 }
 
+impl<T> Rows<T> {
+    /// Every row's value, or the error of the first bad row (what [`OnError::Raise`] returns).
+    /// `item` names the buffer in an allocation error.
+    pub fn into_all(self, item: &str) -> Result<Vec<T>> {
+        if let Some((_, e)) = self.errors.into_iter().next() {
+            return Err(e);
+        }
+        let mut out = alloc::with_capacity(item, self.values.len())?;
+        out.extend(self.values.into_iter().flatten());
+        Ok(out)
+    }
+}
+
 /// `eval(g)` for the rows `g` of `0..count` that `check(g)` accepts, in parallel on `threads`
 /// threads ([`on_threads`]), one progress step of `control` per evaluated row. Errors of `check`
 /// and of `eval` are the rows' own, handled as `on_error` says, except those that

@@ -107,6 +107,25 @@ pub fn row_errors<'py>(
     pyo3::types::PyList::new(py_, items)
 }
 
+/// What a batch call returns: `value`, or with `on_error="skip"` the pair `(value, errors)` of
+/// [`row_errors`].
+pub fn with_row_errors(
+    py_: Python<'_>,
+    value: Py<PyAny>,
+    on_error: graspq_core::rows::OnError,
+    errors: Vec<(usize, CoreError)>,
+) -> PyResult<Py<PyAny>> {
+    Ok(match on_error {
+        graspq_core::rows::OnError::Raise => value,
+        graspq_core::rows::OnError::Skip => {
+            let errors = row_errors(py_, errors)?.into_any().unbind();
+            pyo3::types::PyTuple::new(py_, [value, errors])?
+                .into_any()
+                .unbind()
+        }
+    })
+}
+
 /// Converts a core result into a Python result.
 pub fn py<T>(r: graspq_core::Result<T>) -> PyResult<T> {
     r.map_err(|e| to_pyerr(&e))

@@ -3,7 +3,7 @@
 //! `robust_quality_batch` and the `RobustQuality` result.
 use crate::batch_arrays::{coefficients, mu_s_values, point_arrays, torque_origin_of};
 use crate::convert::{Int, opt_count, vec1};
-use crate::errors::{py, row_errors};
+use crate::errors::{py, with_row_errors};
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
@@ -76,15 +76,7 @@ fn min_friction_batch<'py>(
         .map(|x| x.map_or(f64::NAN, |x| x.mu))
         .collect();
     let mu = vec1(py_, mu).into_any().unbind();
-    Ok(match on_error {
-        w::OnError::Raise => mu,
-        w::OnError::Skip => {
-            let errors = row_errors(py_, r.errors)?.into_any().unbind();
-            pyo3::types::PyTuple::new(py_, [mu, errors])?
-                .into_any()
-                .unbind()
-        }
-    })
+    with_row_errors(py_, mu, on_error, r.errors)
 }
 
 /// Monte Carlo statistics of the distance `d` under contact noise (`docs/robust.md`).
@@ -313,15 +305,7 @@ fn robust_quality_batch<'py>(
         .map(|q| q.map(|inner| PyRobustQuality { inner }))
         .collect();
     let values = pyo3::types::PyList::new(py_, values)?.into_any().unbind();
-    Ok(match on_error {
-        w::OnError::Raise => values,
-        w::OnError::Skip => {
-            let errors = row_errors(py_, r.errors)?.into_any().unbind();
-            pyo3::types::PyTuple::new(py_, [values, errors])?
-                .into_any()
-                .unbind()
-        }
-    })
+    with_row_errors(py_, values, on_error, r.errors)
 }
 
 /// Adds the friction and robust-quality classes and functions to the module.

@@ -2,7 +2,7 @@
 //! (`graspq.score` → `Score`) and of many grasps on all cores with the GIL released
 //! (`graspq.score_batch` → `ScoreBatch`).
 use crate::convert::{Int, dense, opt_count, rows, shape_error, vec1};
-use crate::errors::{py, row_errors};
+use crate::errors::{py, with_row_errors};
 use crate::mesh::PyMesh;
 use crate::primitive::PyPrimitive;
 use crate::run::interruptible;
@@ -274,12 +274,13 @@ fn score_batch(
     let model = model_of(contact, mu, mu_s)?;
     let opts = score_opts(kn, kt, stiffness, tol)?;
     // Building the B·m contacts is part of the batch work: also without the GIL.
-    let contacts = |g: usize| {
-        let span = g * m * 3..(g + 1) * m * 3;
-        contacts_from(&a.data[span.clone()], &b.data[span], model)
-    };
     let rows = py(interruptible(py_, |c| {
-        gs::score_batch_rows(&geo, bn, contacts, &opts, threads, c, on_error)
+        let mut grasps = graspq_core::alloc::with_capacity("score_batch grasps", bn)?;
+        grasps.extend((0..bn).map(|g| {
+            let span = g * m * 3..(g + 1) * m * 3;
+            contacts_from(&a.data[span.clone()], &b.data[span], model)
+        }));
+        gs::score_batch_rows(&geo, &grasps, &opts, threads, c, on_error)
     })?)?;
     let mut out = py(graspq_core::alloc::with_capacity(
         "score_batch scores",
@@ -297,15 +298,7 @@ fn score_batch(
         },
     )?
     .into_any();
-    Ok(match on_error {
-        w::OnError::Raise => batch,
-        w::OnError::Skip => {
-            let errors = row_errors(py_, rows.errors)?.into_any().unbind();
-            pyo3::types::PyTuple::new(py_, [batch, errors])?
-                .into_any()
-                .unbind()
-        }
-    })
+    with_row_errors(py_, batch, on_error, rows.errors)
 }
 
 /// Adds the scoring functions and their result classes to the module.

@@ -82,28 +82,31 @@ fn broadcast<'v>(
 }
 
 /// Checks the entries of a broadcast coefficient array (`μ` or `μ_s`, as
-/// [`ContactModel::validate`] does) that grasp `g` uses, or every entry of a scalar when `g` is
-/// `None`, and names a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per
+/// [`ContactModel::validate`] does) that grasp `g` uses (one per grasp or per contact), or a
+/// scalar when `g` is `None` (once for the whole batch), and names a bad one as the caller indexed it: `mu[0]` (a scalar), `mu[g]` (one per
 /// grasp) or `mu[g, i]` (one per contact, an error of grasp `g`).
 fn check_coefficients(item: &str, v: &[f64], b: usize, m: usize, g: Option<usize>) -> Result<()> {
-    let entries: Vec<(usize, Option<usize>, usize)> = match (v.len(), g) {
-        (1, _) => vec![(0, None, 0)],
-        (n, Some(g)) if n == b => vec![(g, None, g)],
-        (_, Some(g)) => (0..m).map(|i| (g * m + i, Some(g), i)).collect(),
-        (_, None) => Vec::new(),
+    // (flat entry, the grasp to name for a per-contact entry, the index the message shows)
+    let (entries, per_contact) = match (v.len(), g) {
+        (1, None) => (0..1, false),
+        (1, Some(_)) => (0..0, false), // the batch's scalar, checked once
+        (n, Some(g)) if n == b => (g..g + 1, false),
+        (_, Some(g)) => (g * m..(g + 1) * m, true),
+        (_, None) => (0..0, false),
     };
-    for (j, grasp, index) in entries {
-        let x = v[j];
+    for j in entries {
+        let index = if per_contact { j % m } else { j };
         let check = match item {
-            "mu" => ContactModel::Pcwf { mu: x },
-            _ => ContactModel::Sfcl { mu: 0.0, mu_s: x },
+            "mu" => ContactModel::Pcwf { mu: v[j] },
+            _ => ContactModel::Sfcl {
+                mu: 0.0,
+                mu_s: v[j],
+            },
         }
         .validate(index);
-        let Err(e) = check else { continue };
-        return Err(match grasp {
-            Some(g) => e.in_grasp(g),
-            None => e,
-        });
+        if let Err(e) = check {
+            return Err(if per_contact { e.in_grasp(j / m) } else { e });
+        }
     }
     Ok(())
 }

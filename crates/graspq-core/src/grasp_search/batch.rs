@@ -24,53 +24,46 @@ pub fn score_batch(
 
 /// Scores every grasp, checking `control` between grasps (one progress step each): all the
 /// scores, or the error of the first bad grasp as [`crate::GraspqError::InGrasp`] (its index
-/// `g`), or `Interrupted`.
+/// `g`), or `Interrupted` ([`score_batch_rows`] with [`OnError::Raise`] on the current pool).
 pub fn score_batch_checked(
     object: &ObjectGeometry,
     grasps: &[Vec<SpatialContact>],
     opts: &ScoreOptions,
     control: &Control,
 ) -> Result<Vec<GraspScore>> {
-    control.begin(grasps.len() as u64);
     let item = "score_batch results";
-    let scores = alloc::par_map(item, grasps.len(), |g| {
-        control.check()?;
-        let s = score(object, &grasps[g], opts);
-        control.step()?;
-        Ok(s)
-    })?;
-    control.check()?;
-    let mut out = alloc::with_capacity(item, scores.len())?;
-    for (g, s) in scores.into_iter().enumerate() {
-        out.push(s.map_err(|e| e.in_grasp(g))?);
-    }
-    Ok(out)
+    let mut all: Vec<Result<&[SpatialContact]>> = alloc::with_capacity(item, grasps.len())?;
+    all.extend(grasps.iter().map(|c| Ok(c.as_slice())));
+    score_batch_rows(object, &all, opts, None, control, OnError::Raise)?.into_all(item)
 }
 
-/// [`score_batch_checked`] on `threads` threads, with a bad grasp (its contacts, or a grasp that
-/// cannot be scored) either the batch's error ([`OnError::Raise`]: the first by index, as
-/// [`crate::GraspqError::InGrasp`]) or left out and listed by index with its error
-/// ([`OnError::Skip`]). `contacts(g)` builds grasp `g`'s contacts (from the caller's arrays).
-pub fn score_batch_rows(
+/// Scores every grasp on `threads` threads (the one batch driver, [`rows::run`]), one progress
+/// step per grasp; `grasps[g]` is grasp `g`'s contacts, or the error building them gave. A bad
+/// grasp (its contacts, or a grasp that cannot be scored) is either the batch's error
+/// ([`OnError::Raise`]: the first by index, as [`crate::GraspqError::InGrasp`]) or left out and
+/// listed by index with its error ([`OnError::Skip`]).
+pub fn score_batch_rows<C: AsRef<[SpatialContact]> + Sync>(
     object: &ObjectGeometry,
-    grasps: usize,
-    contacts: impl Fn(usize) -> Result<Vec<SpatialContact>> + Sync,
+    grasps: &[Result<C>],
     opts: &ScoreOptions,
     threads: Option<usize>,
     control: &Control,
     on_error: OnError,
 ) -> Result<Rows<GraspScore>> {
-    let check = |g: usize| contacts(g).map(|_| ()).map_err(|e| e.in_grasp(g));
+    let contacts = |g: usize| match &grasps[g] {
+        Ok(c) => Ok(c.as_ref()),
+        Err(e) => Err(e.clone().in_grasp(g)),
+    };
+    let check = |g: usize| contacts(g).map(|_| ());
     let eval = |g: usize| {
         control.check()?;
-        let s = score(object, &contacts(g).map_err(|e| e.in_grasp(g))?, opts)
-            .map_err(|e| e.in_grasp(g));
+        let s = score(object, contacts(g)?, opts).map_err(|e| e.in_grasp(g));
         control.step()?;
         s
     };
     rows::run(
         "score_batch results",
-        grasps,
+        grasps.len(),
         threads,
         control,
         on_error,

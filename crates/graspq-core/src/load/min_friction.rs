@@ -561,10 +561,8 @@ pub fn min_friction_batch_with(
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<MinFriction>> {
-    let rows = min_friction_batch_rows(spec, threads, control, OnError::Raise)?;
-    let mut out = crate::alloc::with_capacity("min_friction_batch results", spec.grasps)?;
-    out.extend(rows.values.into_iter().flatten());
-    Ok(out)
+    min_friction_batch_rows(spec, threads, control, OnError::Raise)?
+        .into_all("min_friction_batch results")
 }
 
 /// [`min_friction_batch_with`], with bad grasps either the batch's error ([`OnError::Raise`])

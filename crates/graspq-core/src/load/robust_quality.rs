@@ -428,10 +428,8 @@ pub fn robust_quality_batch_with(
     threads: Option<usize>,
     control: &Control,
 ) -> Result<Vec<RobustQuality>> {
-    let rows = robust_quality_batch_rows(spec, noise, object, threads, control, OnError::Raise)?;
-    let mut out = crate::alloc::with_capacity("robust_quality_batch results", spec.grasps)?;
-    out.extend(rows.values.into_iter().flatten());
-    Ok(out)
+    robust_quality_batch_rows(spec, noise, object, threads, control, OnError::Raise)?
+        .into_all("robust_quality_batch results")
 }
 
 /// [`robust_quality_batch_with`], with a bad grasp (its arrays, or a sample that cannot be

@@ -119,7 +119,8 @@ def score_batch_columns(
     errors: list[tuple[int, BaseException]] = []
     finite = np.isfinite(mu)
     for g in np.flatnonzero(~finite):
-        errors.append((int(g), gq.NonFiniteError(f"mu[{int(g)}] is not finite (got {mu[g]})")))
+        got = "NaN" if np.isnan(mu[g]) else ("inf" if mu[g] > 0 else "-inf")  # as graspq writes it
+        errors.append((int(g), gq.NonFiniteError(f"mu[{int(g)}] is not finite (got {got})")))
     values = np.unique(mu[finite])
     for value in values:
         rows = np.arange(b) if len(values) == 1 and finite.all() else np.flatnonzero(mu == value)
@@ -139,7 +140,7 @@ def score_batch_columns(
         )
         for c in want:
             out[c][rows] = getattr(s, c)
-        errors.extend((int(rows[g]), _local(e, g, int(rows[g]))) for g, e in bad)
+        errors.extend((int(rows[g]), renamed_row(e, g, int(rows[g]))) for g, e in bad)
     if not finite.all():
         for c in want:
             out[c][~finite] = False if c == "force_closure" else np.nan
@@ -147,13 +148,20 @@ def score_batch_columns(
     return out
 
 
-def _local(e: BaseException, sub: int, row: int) -> BaseException:
-    """``e`` of row ``sub`` of a sub-batch, renamed as row ``row`` of the batch it came from."""
-    if sub == row:
+def renamed_row(e: BaseException, old: int, new: int) -> BaseException:
+    """``e`` of row ``old`` of a batch, its message naming row ``new`` of the batch it came from
+    instead: ``points[old, i]...`` becomes ``points[new, i]...``, ``mu[old]`` ``mu[new]``,
+    ``grasp old: `` ``grasp new: ``. The same exception class (a plain ``ValueError`` for one
+    that cannot be built from a message)."""
+    msg = str(e)
+    new_msg = re.sub(rf"^(\w+)\[{old}(?=[,\]])", rf"\g<1>[{new}", msg)
+    new_msg = re.sub(rf"^grasp {old}: ", f"grasp {new}: ", new_msg)
+    if new_msg == msg:
         return e
-    msg = re.sub(rf"^(\w+)\[{sub}(?=[,\]])", rf"\g<1>[{row}", str(e))
-    msg = re.sub(rf"^grasp {sub}: ", f"grasp {row}: ", msg)
-    return type(e)(msg)
+    try:
+        return type(e)(new_msg)
+    except Exception:
+        return ValueError(new_msg)
 
 
 def min_friction_columns(

@@ -29,7 +29,7 @@ import graspq as gq
 
 from . import cache
 from .chunks import ERRORS_KEY, Chunk, read_complete, write_atomic
-from .measures import ROW_ERRORS, Column, MeasureFn, MeasureOptions
+from .measures import ROW_ERRORS, Column, MeasureFn, MeasureOptions, renamed_row
 from .workers import worker_threads
 
 __all__ = ["ChunkTask", "run_chunk"]
@@ -119,7 +119,7 @@ def _score(
     except Exception as e:
         if hi - lo == 1:
             valid[lo] = False
-            failed.append((lo, _as_row(e, 0, lo)))
+            failed.append((lo, renamed_row(e, 0, lo)))
             return
         mid = (lo + hi) // 2
         _score(fn, names, obj, arrays, options, lo, mid, values, valid, failed)
@@ -129,22 +129,7 @@ def _score(
         values[name][lo:hi] = got[name]
     for g, err in bad:
         valid[lo + g] = False
-        failed.append((lo + g, _as_row(err, g, lo + g)))
-
-
-def _as_row(e: BaseException, local: int, row: int) -> BaseException:
-    """``e`` of row ``local`` of a sub-batch with its messages naming row ``row`` of the chunk:
-    ``points[local, i]...`` becomes ``points[row, i]...``, ``grasp local: `` becomes
-    ``grasp row: ``."""
-    msg = str(e)
-    new = re.sub(rf"^(\w+)\[{local}(?=[,\]])", rf"\g<1>[{row}", msg)
-    new = re.sub(rf"^grasp {local}: ", f"grasp {row}: ", new)
-    if new == msg:
-        return e
-    try:
-        return type(e)(new)
-    except Exception:
-        return ValueError(new)
+        failed.append((lo + g, renamed_row(err, g, lo + g)))
 
 
 def _global_message(message: str, grasp: int, local: int, rows: dict[str, npt.NDArray[np.float64]]) -> str:
