@@ -16,7 +16,7 @@ use graspq::grasp_search::{ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer as 
 
 /// The searches' start: the centre of every contact's parameter box — C1–C3 at their fixed
 /// parameters, C4 at (80, π/2), C5 at (80, 3π/2).
-fn initial() -> Vec<f64> {
+pub(super) fn initial() -> Vec<f64> {
     hammer()
         .iter()
         .flat_map(|c| c.bounds.iter().map(|&(lo, hi)| 0.5 * (lo + hi)))
@@ -25,17 +25,22 @@ fn initial() -> Vec<f64> {
 
 /// The hammer grasp at the flattened parameters `x`, in the invariant frame.
 fn grasp_at(contacts: &[ParamContact], x: &[f64]) -> SpatialGrasp {
+    grasp_in(contacts, x, TorqueFrame::Invariant)
+}
+
+/// The hammer grasp at the flattened parameters `x`, torques in `frame`.
+pub(super) fn grasp_in(
+    contacts: &[ParamContact],
+    x: &[f64],
+    frame: TorqueFrame<nalgebra::Vector3<f64>>,
+) -> SpatialGrasp {
     let frames: Vec<_> = contacts
         .iter()
         .enumerate()
         .map(|(j, pc)| pc.surface.contact(&x[2 * j..2 * j + 2]).unwrap())
         .collect();
     let models: Vec<ContactModel> = contacts.iter().map(|c| c.model).collect();
-    SpatialGrasp::new(
-        contacts_of(&frames, &models).unwrap(),
-        TorqueFrame::Invariant,
-    )
-    .unwrap()
+    SpatialGrasp::new(contacts_of(&frames, &models).unwrap(), frame).unwrap()
 }
 
 fn distance_at(contacts: &[ParamContact], x: &[f64], c: Criterion) -> f64 {

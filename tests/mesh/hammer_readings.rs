@@ -8,10 +8,8 @@
 //! ```sh
 //! cargo test --release --test mesh hammer_readings:: -- --ignored --nocapture
 //! ```
-use graspq::grasp_search::{
-    ParamContact, ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, contacts_of, zq_hammer,
-};
-use graspq::mesh::Surface;
+use super::hammer::{grasp_in, initial};
+use graspq::grasp_search::{ParamContact, ZQ_HAMMER_PAPER_W1, ZQ_HAMMER_PAPER_WM, zq_hammer};
 use graspq::wrench::{ContactModel, Criterion, SpatialGrasp, TorqueFrame};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
@@ -27,18 +25,9 @@ fn hammer_with(m: ContactModel) -> Vec<ParamContact> {
 }
 
 fn grasp(h: &[ParamContact], x4: [f64; 4], frame: Frame) -> SpatialGrasp {
-    let mut x: Vec<f64> = h
-        .iter()
-        .flat_map(|c| c.bounds.iter().map(|&(lo, hi)| 0.5 * (lo + hi)))
-        .collect();
+    let mut x = initial();
     x[6..].copy_from_slice(&x4);
-    let frames: Vec<_> = h
-        .iter()
-        .enumerate()
-        .map(|(j, pc)| pc.surface.contact(&x[2 * j..2 * j + 2]).unwrap())
-        .collect();
-    let models: Vec<ContactModel> = h.iter().map(|c| c.model).collect();
-    SpatialGrasp::new(contacts_of(&frames, &models).unwrap(), frame).unwrap()
+    grasp_in(h, &x, frame)
 }
 
 /// A grid point: `(i4, j4, i5, j5)` of 9 steps over `[40, 120] × [0, π] × [40, 120] × [π, 2π]`.
