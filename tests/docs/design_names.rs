@@ -40,11 +40,18 @@ fn module_file(core: &Path, path: &[&str]) -> Option<PathBuf> {
     [file, dir].into_iter().find(|p| p.is_file())
 }
 
-/// Whether `text` defines an item named `name`.
+/// Whether `text` defines an item named `name` (the whole name: `fn distance_of` is not
+/// `fn distance_of_columns`).
 fn defines(text: &str, name: &str) -> bool {
     ["fn", "struct", "enum", "trait", "type", "const", "mod"]
         .iter()
-        .any(|k| text.contains(&format!("{k} {name}")))
+        .any(|k| {
+            let head = format!("{k} {name}");
+            text.match_indices(&head).any(|(i, _)| {
+                let next = text[i + head.len()..].chars().next();
+                !next.is_some_and(|c| c.is_alphanumeric() || c == '_')
+            })
+        })
 }
 
 fn is_path_like(t: &str) -> bool {
